@@ -2,7 +2,7 @@
 // `PolarIndex::coefficients`). Tables cover −π..π and are interpolated linearly, as AeroDyn
 // v14 does for a single-Reynolds-number table (Jonkman et al. 2009 §3).
 //
-// All polars share two tables in bind group 1: the rows of every polar one after the other
+// All polars share two tables in the model group (0): the rows of every polar one after the other
 // (`polar_rows`), and for each polar a uniform-bin index (`polar_bins`): bin b holds the
 // number of that polar's rows with alpha below the bin's start less a margin. A look-up counts
 // forward from there over at most `steps` rows, as the CPU's `PolarIndex` does; the index is
@@ -11,9 +11,9 @@
 // the f32 rows would find. Loop trip count per look-up: `steps` (≤ 2 for the NREL 5 MW).
 // common.wgsl is prepended to this file, and this file to the kernel, by src/gpu/mod.rs.
 
-@group(1) @binding(0) var<storage, read> polars: array<PolarGpu>;
-@group(1) @binding(1) var<storage, read> polar_rows: array<PolarRow>;
-@group(1) @binding(2) var<storage, read> polar_bins: array<u32>;
+@group(0) @binding(2) var<storage, read> polars: array<PolarGpu>;
+@group(0) @binding(3) var<storage, read> polar_rows: array<PolarRow>;
+@group(0) @binding(4) var<storage, read> polar_bins: array<u32>;
 
 const PI: f32 = 3.14159265358979;
 const TWO_PI: f32 = 6.28318530717959;

@@ -15,13 +15,11 @@
 // - Buhl's relation gives 1 − a without cancellation (`buhl_one_minus_a`).
 // Loop trip counts per invocation: blades × elements × (brent_iterations + 45 polar look-ups
 // × steps) ≈ 3 × 17 × (40 + 90) ≈ 6600, far below lavapipe's silent 65 535-iteration cut-off.
+// The model data are bindings 0-1 of the model group (0), the polars 2-4 (airfoil.wgsl);
 // common.wgsl and airfoil.wgsl are prepended to this file by src/gpu/mod.rs.
 
 @group(0) @binding(0) var<uniform> bem: BemParams;
 @group(0) @binding(1) var<storage, read> elements: array<BladeElementGpu>;
-@group(0) @binding(2) var<storage, read> inputs: array<BemInput>;
-@group(0) @binding(3) var<storage, read_write> outputs: array<BemOutput>;
-@group(0) @binding(4) var<storage, read_write> element_out: array<ElementOutput>;
 
 const FRAC_PI_2: f32 = 1.57079632679490;
 const FRAC_PI_4: f32 = 0.78539816339745;
@@ -384,69 +382,90 @@ fn rotation_matrix(angles: vec3<f32>) -> mat3x3<f32> {
     );
 }
 
-// Aerodynamic loads of the rotor of one realisation: each element sees the wind at its own
-// inertial height minus its velocity from platform motion and rotor rotation; the element
-// forces are summed into thrust and torque about x_s and into the wrench about the displaced
-// PRP in inertial axes.
-fn rotor_loads(realisation: u32) {
-    let input = inputs[realisation];
+// What every element of one realisation's rotor shares: body → inertial rotation and back,
+// the shaft axis.
+struct RotorFrame {
+    rot: mat3x3<f32>,
+    to_body: mat3x3<f32>,
+    xs: vec3<f32>,
+}
+
+fn rotor_frame(input: BemInput) -> RotorFrame {
     let rot = rotation_matrix(input.pose.rotation.xyz);
-    let to_body = transpose(rot);
-    let xs = shaft_axis();
-    let n = bem.elements;
+    return RotorFrame(rot, transpose(rot), shaft_axis());
+}
+
+// Axes of blade `blade` (0 = blade 1) of a realisation's rotor.
+fn blade_axes_of(input: BemInput, blade: u32) -> BladeAxes {
+    return blade_axes(input.rotor.azimuth + TWO_PI * f32(blade) / f32(bem.blades));
+}
+
+// Element `i` of the blade with `axes`: it sees the wind at its own inertial height minus its
+// velocity from platform motion and rotor rotation. Returns its solution; its force over the
+// element, body axes, is `element_force`.
+fn element_load(input: BemInput, frame: RotorFrame, axes: BladeAxes, i: u32) -> ElementOutput {
+    let element = elements[i];
+    let arm = frame.rot * (bem.apex.xyz + axes.span * element.r);
+    let z = input.pose.translation.z + arm.z;
+    let wind = vec3<f32>(speed_at(input.inflow, z), 0.0, 0.0);
+    let point_velocity = input.velocity.xyz + cross(input.angular_velocity.xyz, arm);
+    let spin = cross(frame.xs, axes.span) * input.rotor.speed;
+    let v_rel = frame.to_body * (wind - point_velocity) - spin * element.r;
+    let vx = dot(v_rel, axes.normal);
+    let vy = -dot(v_rel, axes.tangential);
+    return solve_element(element, input.rotor.pitch, vx, vy);
+}
+
+fn element_force(axes: BladeAxes, sol: ElementOutput, dr: f32) -> vec3<f32> {
+    return (axes.normal * sol.normal_force + axes.tangential * sol.tangential_force) * dr;
+}
+
+// A rotor's loads and blade 1's aerodynamic root sums `Σ (r − h) dr F_n` and
+// `Σ (r − h) dr F_t` (src/model/structural.rs `blade_root_moments`).
+struct RotorLoads {
+    out: BemOutput,
+    root_normal: f32,
+    root_tangential: f32,
+}
+
+// Aerodynamic loads of the rotor of one realisation: the element forces summed into thrust
+// and torque about x_s and into the wrench about the displaced PRP in inertial axes.
+fn rotor_loads(input: BemInput) -> RotorLoads {
+    let frame = rotor_frame(input);
     var force = vec3<f32>(0.0);
     var moment = vec3<f32>(0.0);
-    var thrust = 0.0;
-    var torque = 0.0;
+    var loads: RotorLoads;
     var iterations = 0u;
     var solved = 0u;
     var not_converged = 0u;
     for (var blade = 0u; blade < bem.blades; blade++) {
-        let psi = input.rotor.azimuth + TWO_PI * f32(blade) / f32(bem.blades);
-        let axes = blade_axes(psi);
-        let spin = cross(xs, axes.span) * input.rotor.speed;
-        for (var i = 0u; i < n; i++) {
+        let axes = blade_axes_of(input, blade);
+        for (var i = 0u; i < bem.elements; i++) {
+            let sol = element_load(input, frame, axes, i);
             let element = elements[i];
+            let f = element_force(axes, sol, element.dr);
             let p = bem.apex.xyz + axes.span * element.r;
-            let arm = rot * p;
-            let z = input.pose.translation.z + arm.z;
-            let wind = vec3<f32>(speed_at(input.inflow, z), 0.0, 0.0);
-            let point_velocity = input.velocity.xyz + cross(input.angular_velocity.xyz, arm);
-            let v_rel = to_body * (wind - point_velocity) - spin * element.r;
-            let vx = dot(v_rel, axes.normal);
-            let vy = -dot(v_rel, axes.tangential);
-            let sol = solve_element(element, input.rotor.pitch, vx, vy);
-            let f = (axes.normal * sol.normal_force + axes.tangential * sol.tangential_force)
-                * element.dr;
             force += f;
             moment += cross(p, f);
-            thrust += dot(f, xs);
-            torque += dot(cross(axes.span * element.r, f), xs);
+            loads.out.thrust += dot(f, frame.xs);
+            loads.out.torque += dot(cross(axes.span * element.r, f), frame.xs);
+            if blade == 0u {
+                let arm = (element.r - bem.hub_radius) * element.dr;
+                loads.root_normal += arm * sol.normal_force;
+                loads.root_tangential += arm * sol.tangential_force;
+            }
             iterations += sol.iterations;
             if sol.iterations > 0u {
                 solved += 1u;
             }
             not_converged += 1u - sol.converged;
-            if realisation < bem.element_outputs {
-                element_out[(realisation * bem.blades + blade) * n + i] = sol;
-            }
         }
     }
-    var out: BemOutput;
-    out.force = vec4<f32>(rot * force, 0.0);
-    out.moment = vec4<f32>(rot * moment, 0.0);
-    out.thrust = thrust;
-    out.torque = torque;
-    out.power = torque * input.rotor.speed;
-    out.iterations = iterations;
-    out.solved = solved;
-    out.not_converged = not_converged;
-    outputs[realisation] = out;
-}
-
-@compute @workgroup_size(64)
-fn main(@builtin(global_invocation_id) id: vec3<u32>) {
-    if id.x < bem.realisations {
-        rotor_loads(id.x);
-    }
+    loads.out.force = vec4<f32>(frame.rot * force, 0.0);
+    loads.out.moment = vec4<f32>(frame.rot * moment, 0.0);
+    loads.out.power = loads.out.torque * input.rotor.speed;
+    loads.out.iterations = iterations;
+    loads.out.solved = solved;
+    loads.out.not_converged = not_converged;
+    return loads;
 }

@@ -3,7 +3,7 @@
 // src/model/catenary.rs (Jonkman 2007, NREL/TP-500-41958, §4; the model paper's eq. 12–16):
 // the equations, the Peyrot–Goulois initial guess, Newton with the analytic Jacobian, the step
 // limiter and the backtracking line search are the same, with these differences:
-// - every lane runs the full Newton budget `params.max_iterations` (no early exit, so the loop
+// - every lane runs the full Newton budget `mooring.max_iterations` (no early exit, so the loop
 //   count is uniform); once converged a further step only moves the solution by rounding;
 // - the differences asinh(a) − asinh(b), √(1+a²) − √(1+b²) and √(1+a²) − 1 of (S) and (G)
 //   are rewritten without cancellation, since in f32 they would lose up to two digits on a
@@ -15,13 +15,14 @@
 //   1/EA (0 when inextensible) because WGSL implementations may assume there is no infinity.
 // Loop trip counts per invocation: lines × max_iterations × (max_halvings + 1) ≈ 3 × 40 × 13,
 // far below lavapipe's silent 65 535-iteration cut-off.
-// common.wgsl is prepended to this file by src/gpu/mod.rs.
+// The model data are bindings 7-8 of the model group (0); common.wgsl is prepended to this
+// file, and this file to a kernel, by src/gpu/mod.rs.
 
-@group(0) @binding(0) var<uniform> params: Params;
-@group(0) @binding(1) var<storage, read> lines: array<MooringLineGpu>;
-@group(0) @binding(2) var<storage, read> poses: array<PoseInput>;
-@group(0) @binding(3) var<storage, read_write> line_out: array<LineOutput>;
-@group(0) @binding(4) var<storage, read_write> wrench_out: array<WrenchOutput>;
+@group(0) @binding(7) var<uniform> mooring: Params;
+@group(0) @binding(8) var<storage, read> lines: array<MooringLineGpu>;
+// Each line's latest solution, `lines` per realisation: written by every kernel that solves
+// the mooring (the warm start of nothing: the GPU starts Newton cold, see above).
+@group(1) @binding(8) var<storage, read_write> line_out: array<LineOutput>;
 
 // The catenary equations at one (H_F, V_F): fairlead offsets and the Jacobian
 // (∂x/∂H, ∂x/∂V, ∂z/∂H, ∂z/∂V).
@@ -196,7 +197,7 @@ fn residual(p: LineParams, h: f32, v: f32, xf: f32, zf: f32) -> Residual {
 // Largest step fraction (≤ 1) that removes at most `max_decrease` of `value`.
 fn step_limit(value: f32, step: f32) -> f32 {
     if step < 0.0 {
-        return min(params.max_decrease * value / -step, 1.0);
+        return min(mooring.max_decrease * value / -step, 1.0);
     }
     return 1.0;
 }
@@ -219,7 +220,7 @@ fn solve_line(p: LineParams, xf: f32, zf: f32) -> LineOutput {
     var current = residual(p, h, v, xf, zf);
     // Counted, not copied from the budget, so a loop the driver cut short shows.
     var iterations = 0u;
-    for (var i = 0u; i < params.max_iterations; i++) {
+    for (var i = 0u; i < mooring.max_iterations; i++) {
         iterations += 1u;
         let j = current.e.jacobian;
         let rx = current.r.x;
@@ -230,7 +231,7 @@ fn solve_line(p: LineParams, xf: f32, zf: f32) -> LineOutput {
         var alpha = min(step_limit(h, dh), step_limit(v, dv));
         let norm = length(current.r);
         var trial = residual(p, h + alpha * dh, v + alpha * dv, xf, zf);
-        for (var k = 0u; k < params.max_halvings; k++) {
+        for (var k = 0u; k < mooring.max_halvings; k++) {
             if length(trial.r) < norm {
                 break;
             }
@@ -243,19 +244,19 @@ fn solve_line(p: LineParams, xf: f32, zf: f32) -> LineOutput {
     }
     let res = max(abs(current.r.x), abs(current.r.y));
     var out = complete(p, h, v, res, iterations);
-    if !(res <= params.relative_tolerance * p.length) {
+    if !(res <= mooring.relative_tolerance * p.length) {
         out.status = LINE_NOT_CONVERGED;
     }
     return out;
 }
 
-// Mooring loads on the platform at one pose: each line pulls its displaced fairlead
-// horizontally toward its anchor with H_F and down with V_F; moments about the displaced PRP.
-fn mooring_loads(realisation: u32) {
-    let pose = poses[realisation];
+// Mooring loads on the platform of realisation `realisation` at `pose`: each line pulls its
+// displaced fairlead horizontally toward its anchor with H_F and down with V_F; moments about
+// the displaced PRP. Each line's solution goes to `line_out`.
+fn mooring_loads(realisation: u32, pose: PoseInput) -> WrenchOutput {
     var force = vec3<f32>(0.0);
     var moment = vec3<f32>(0.0);
-    for (var i = 0u; i < params.lines; i++) {
+    for (var i = 0u; i < mooring.lines; i++) {
         let line = lines[i];
         let arm = rotate_body_to_inertial(pose.rotation.xyz, line.fairlead.xyz);
         let span = pose.translation.xyz + arm - line.anchor.xyz;
@@ -269,14 +270,7 @@ fn mooring_loads(realisation: u32) {
         let f = -sol.hf * toward_fairlead - vec3<f32>(0.0, 0.0, sol.vf);
         force += f;
         moment += cross(arm, f);
-        line_out[realisation * params.lines + i] = sol;
+        line_out[realisation * mooring.lines + i] = sol;
     }
-    wrench_out[realisation] = WrenchOutput(vec4<f32>(force, 0.0), vec4<f32>(moment, 0.0));
-}
-
-@compute @workgroup_size(64)
-fn main(@builtin(global_invocation_id) id: vec3<u32>) {
-    if id.x < params.realisations {
-        mooring_loads(id.x);
-    }
+    return WrenchOutput(vec4<f32>(force, 0.0), vec4<f32>(moment, 0.0));
 }

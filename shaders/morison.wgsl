@@ -14,12 +14,11 @@
 //   (the CPU's r x f is rounding).
 // Loop trip count per invocation: (strips + 1) * (components + 1) + 21, checked on the CPU
 // to stay below lavapipe's silent 65 535-iteration cut-off.
-// common.wgsl and waves.wgsl are prepended by src/gpu/mod.rs.
+// The model data are bindings 5-6 of the model group (0); common.wgsl and waves.wgsl are
+// prepended by src/gpu/mod.rs.
 
-@group(0) @binding(0) var<uniform> params: MorisonParams;
-@group(0) @binding(1) var<storage, read> strips: array<StripGpu>;
-@group(0) @binding(2) var<storage, read> inputs: array<MorisonInput>;
-@group(0) @binding(3) var<storage, read_write> outputs: array<MorisonOutput>;
+@group(0) @binding(5) var<uniform> morison: MorisonParams;
+@group(0) @binding(6) var<storage, read> strips: array<StripGpu>;
 
 // What every term of one realisation needs (`Sum` without its running totals).
 struct Frame {
@@ -99,14 +98,14 @@ fn add_point_mass(sum: ptr<function, Sum>, m: f32, z: f32) {
 // Drag, inertia, pressure on the area change and added mass of the wetted part (body height
 // z, length dl) of a strip.
 fn add_strip(sum: ptr<function, Sum>, f: Frame, strip: StripGpu, z: f32, dl: f32, kin: Kinematics) {
-    let rho = params.water_density;
+    let rho = morison.water_density;
     let r = z * f.e;
     let q = f.transverse;
     let u_rel = q * (kin.velocity - point_velocity(f, z));
-    let mass = rho * params.added_mass * strip.area * dl;
+    let mass = rho * morison.added_mass * strip.area * dl;
     let pressure = rho * kin.pressure * strip.area_change * (dl / strip.length);
-    let force = 0.5 * rho * params.drag * strip.diameter * dl * length(u_rel) * u_rel
-        + rho * (1.0 + params.added_mass) * strip.area * dl * (q * kin.acceleration)
+    let force = 0.5 * rho * morison.drag * strip.diameter * dl * length(u_rel) * u_rel
+        + rho * (1.0 + morison.added_mass) * strip.area * dl * (q * kin.acceleration)
         - mass * (q * centripetal(f.angular_velocity, r))
         + pressure * f.e;
     (*sum).force += force;
@@ -117,12 +116,12 @@ fn add_strip(sum: ptr<function, Sum>, f: Frame, strip: StripGpu, z: f32, dl: f32
 // Keel pressure (Froude–Krylov), axial drag and the axial added mass's reaction to the
 // centripetal acceleration, along the body axis at the keel; and the keel's axial added mass.
 fn add_keel(sum: ptr<function, Sum>, f: Frame, kin: Kinematics) {
-    let rho = params.water_density;
-    let z = params.keel_z;
+    let rho = morison.water_density;
+    let z = morison.keel_z;
     let w_rel = dot(f.e, kin.velocity - point_velocity(f, z));
-    let drag = 0.5 * rho * params.keel_drag * params.keel_area * abs(w_rel) * w_rel;
-    let pressure = rho * kin.pressure * params.keel_area;
-    let keel_mass = rho * params.keel_added_volume;
+    let drag = 0.5 * rho * morison.keel_drag * morison.keel_area * abs(w_rel) * w_rel;
+    let pressure = rho * kin.pressure * morison.keel_area;
+    let keel_mass = rho * morison.keel_added_volume;
     let inertia = -keel_mass * dot(f.e, centripetal(f.angular_velocity, z * f.e));
     (*sum).force += (drag + pressure + inertia) * f.e;
     (*sum).keel_mass += keel_mass;
@@ -152,9 +151,8 @@ fn added_mass_entry(s: Sum, f: Frame, i: u32, j: u32) -> f32 {
     return s.mass_z2 * q[j - 3u][i - 3u];
 }
 
-// Morison strip loads plus the keel heave term of realisation `index`.
-fn morison_loads(index: u32) {
-    let input = inputs[index];
+// Morison strip loads plus the keel heave term of a realisation at `input` in sea `sea`.
+fn morison_loads(input: MorisonInput, sea: u32) -> MorisonOutput {
     var f: Frame;
     f.prp = input.pose.translation.xyz;
     f.e = rotate_body_to_inertial(input.pose.rotation.xyz, vec3<f32>(0.0, 0.0, 1.0));
@@ -162,17 +160,17 @@ fn morison_loads(index: u32) {
     f.velocity = input.velocity.xyz;
     f.angular_velocity = input.angular_velocity.xyz;
     f.time = Time(input.step, input.remainder);
-    f.sea = index;
+    f.sea = sea;
     var sum: Sum;
     sum.force = vec3<f32>(0.0);
     sum.moment = vec3<f32>(0.0);
-    if params.keel_z * f.e.z + f.prp.z <= 0.0 {
-        let kin = kinematics(f.sea, f.prp + params.keel_z * f.e, f.time);
+    if morison.keel_z * f.e.z + f.prp.z <= 0.0 {
+        let kin = kinematics(f.sea, f.prp + morison.keel_z * f.e, f.time);
         add_keel(&sum, f, kin);
         sum.wet_points += 1u;
         sum.terms += kin.terms;
     }
-    for (var i = 0u; i < params.strips; i++) {
+    for (var i = 0u; i < morison.strips; i++) {
         let strip = strips[i];
         let w = wetted(strip, f.prp.z, f.e.z);
         if w.wet {
@@ -194,12 +192,5 @@ fn morison_loads(index: u32) {
     }
     out.wet_points = sum.wet_points;
     out.component_terms = sum.terms;
-    outputs[index] = out;
-}
-
-@compute @workgroup_size(64)
-fn main(@builtin(global_invocation_id) id: vec3<u32>) {
-    if id.x < params.realisations {
-        morison_loads(id.x);
-    }
+    return out;
 }

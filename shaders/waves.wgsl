@@ -14,11 +14,11 @@
 //   there (absolute 2^-11 at worst; lavapipe and NVIDIA are far better inside);
 // - e^{kz} is exp(k z) at the point, not exp(k(z + h) - kh), whose f32 cancellation
 //   (kh up to ~900) would cost 6e-5 relative.
-// A kernel that includes this file binds the realisations' seas and the components in
-// group 1. common.wgsl is prepended by src/gpu/mod.rs.
+// A kernel that includes this file binds the realisations' seas and the components in the
+// environment group (2). common.wgsl is prepended by src/gpu/mod.rs.
 
-@group(1) @binding(0) var<storage, read> seas: array<SeaGpu>;
-@group(1) @binding(1) var<storage, read> wave_components: array<WaveComponentGpu>;
+@group(2) @binding(0) var<storage, read> seas: array<SeaGpu>;
+@group(2) @binding(1) var<storage, read> wave_components: array<WaveComponentGpu>;
 
 // Fluid kinematics at one point (src/model/waves.rs `Kinematics`) and the component terms
 // summed, counted in the loop.

@@ -5,7 +5,7 @@
 //! so a shader error fails on a machine without any GPU.
 
 use fowt::gpu::layout::*;
-use fowt::gpu::{CATENARY_WGSL, COMMON_WGSL, shader_source};
+use fowt::gpu::{COMMON_WGSL, catenary_source};
 use std::mem::{offset_of, size_of};
 
 /// Name, size and (field, offset) list of one Rust struct.
@@ -261,7 +261,7 @@ fn params_fits_a_uniform() {
 /// The catenary kernel as wgpu will compile it parses and passes naga's validator.
 #[test]
 fn catenary_kernel_validates() {
-    let source = shader_source(CATENARY_WGSL);
+    let source = catenary_source();
     let module = naga::front::wgsl::parse_str(&source)
         .unwrap_or_else(|e| panic!("{}", e.emit_to_string(&source)));
     naga::valid::Validator::new(

@@ -10,7 +10,8 @@ mod common;
 
 use common::{RuntimeDir, context, seed};
 use fowt::gpu::layout::MorisonInput;
-use fowt::gpu::morison::{MorisonKernel, morison_source};
+use fowt::gpu::morison::MorisonKernel;
+use fowt::gpu::morison_source;
 use fowt::model::frame::{Motion, Pose, Vec3};
 use fowt::model::morison::{Morison, morison_loads};
 use fowt::model::waves::{Current, CurrentProfile, FrequencyGrid, Sea, WaveSpectrum};

@@ -16,7 +16,9 @@
 //! Every element is a cold start (Ning's bracketing) followed by the full Brent budget
 //! [`BRENT_ITERATIONS`] of the CPU solver, so control flow is uniform across lanes.
 
-use crate::gpu::buffers::{entry, output_buffer, read_back, staging_for, storage, uniform};
+use crate::gpu::buffers::{
+    compute_pipeline, entry, output_buffer, read_back, staging_for, storage, uniform,
+};
 use crate::gpu::context::{GpuContext, GpuError};
 use crate::gpu::layout::{
     BEM_HUB_LOSS, BEM_SWIRL, BEM_TIP_LOSS, BemInput, BemOutput, BemParams, BladeElementGpu,
@@ -161,37 +163,21 @@ fn polar_tables(polars: &[Polar]) -> Result<PolarTables, BemError> {
     Ok(PolarTables { heads, rows, bins })
 }
 
-/// The BEM kernel with a rotor resident on the device.
+/// A rotor's model data on the device: `shaders/bem.wgsl`'s settings (group 0, binding 0,
+/// uploaded per dispatch) and blade elements (binding 1), `shaders/airfoil.wgsl`'s polar
+/// tables (bindings 2-4). Shared by the BEM kernel and the simulation kernel.
 #[derive(Debug)]
-pub struct BemKernel {
-    pipeline: wgpu::ComputePipeline,
-    params: BemParams,
+pub struct RotorData {
+    /// The rotor and solver settings (`realisations` and `element_outputs` left 0).
+    pub params: BemParams,
     elements: wgpu::Buffer,
-    polar_group: wgpu::BindGroup,
+    polars: wgpu::Buffer,
+    rows: wgpu::Buffer,
+    bins: wgpu::Buffer,
 }
 
-/// Results of one batch.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct BemBatch {
-    /// Rotor loads per realisation.
-    pub rotors: Vec<BemOutput>,
-    /// Element solutions of the first `element_outputs` realisations,
-    /// `elements[(realisation * blades + blade) * elements_per_blade + i]`.
-    pub elements: Vec<ElementOutput>,
-    /// Elements per realisation (blades × elements per blade).
-    pub elements_per_rotor: usize,
-}
-
-impl BemBatch {
-    /// The element solutions of `realisation` (< `element_outputs`), blade-major.
-    pub fn elements_of(&self, realisation: usize) -> &[ElementOutput] {
-        let n = self.elements_per_rotor;
-        &self.elements[realisation * n..(realisation + 1) * n]
-    }
-}
-
-impl BemKernel {
-    /// Compiles the kernel and uploads `rotor`.
+impl RotorData {
+    /// Uploads `rotor` in air of density `air_density`.
     pub fn new(ctx: &GpuContext, rotor: &Rotor, air_density: f64) -> Result<Self, BemError> {
         if rotor.num_blades == 0 || rotor.elements.is_empty() {
             return Err(BemError::InvalidRotor("no blades or no elements"));
@@ -224,34 +210,61 @@ impl BemKernel {
             ..Default::default()
         };
         let device = &ctx.device;
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("bem.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(crate::gpu::bem_source().into()),
-        });
-        let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-            label: Some("bem"),
-            layout: None,
-            module: &module,
-            entry_point: Some("main"),
-            compilation_options: Default::default(),
-            cache: None,
-        });
         let elements: Vec<BladeElementGpu> = rotor.elements.iter().map(Into::into).collect();
-        let elements = storage(device, "blade elements", &elements);
-        let heads = storage(device, "polars", &tables.heads);
-        let rows = storage(device, "polar rows", &tables.rows);
-        let bins = storage(device, "polar bins", &tables.bins);
-        let polar_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("polars"),
-            layout: &pipeline.get_bind_group_layout(1),
-            entries: &[entry(0, &heads), entry(1, &rows), entry(2, &bins)],
-        });
         Ok(Self {
-            pipeline,
             params,
-            elements,
-            polar_group,
+            elements: storage(device, "blade elements", &elements),
+            polars: storage(device, "polars", &tables.heads),
+            rows: storage(device, "polar rows", &tables.rows),
+            bins: storage(device, "polar bins", &tables.bins),
         })
+    }
+
+    /// The model-group entries, with `params` (a uniform [`BemParams`]) at binding 0.
+    pub fn entries<'a>(&'a self, params: &'a wgpu::Buffer) -> [wgpu::BindGroupEntry<'a>; 5] {
+        [
+            entry(0, params),
+            entry(1, &self.elements),
+            entry(2, &self.polars),
+            entry(3, &self.rows),
+            entry(4, &self.bins),
+        ]
+    }
+}
+
+/// The BEM kernel with a rotor resident on the device.
+#[derive(Debug)]
+pub struct BemKernel {
+    pipeline: wgpu::ComputePipeline,
+    rotor: RotorData,
+}
+
+/// Results of one batch.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct BemBatch {
+    /// Rotor loads per realisation.
+    pub rotors: Vec<BemOutput>,
+    /// Element solutions of the first `element_outputs` realisations,
+    /// `elements[(realisation * blades + blade) * elements_per_blade + i]`.
+    pub elements: Vec<ElementOutput>,
+    /// Elements per realisation (blades × elements per blade).
+    pub elements_per_rotor: usize,
+}
+
+impl BemBatch {
+    /// The element solutions of `realisation` (< `element_outputs`), blade-major.
+    pub fn elements_of(&self, realisation: usize) -> &[ElementOutput] {
+        let n = self.elements_per_rotor;
+        &self.elements[realisation * n..(realisation + 1) * n]
+    }
+}
+
+impl BemKernel {
+    /// Compiles the kernel and uploads `rotor`.
+    pub fn new(ctx: &GpuContext, rotor: &Rotor, air_density: f64) -> Result<Self, BemError> {
+        let rotor = RotorData::new(ctx, rotor, air_density)?;
+        let pipeline = compute_pipeline(ctx, "bem", &crate::gpu::bem_source());
+        Ok(Self { pipeline, rotor })
     }
 
     /// Rotor loads of every realisation of `inputs`, and the element solutions of the first
@@ -263,7 +276,7 @@ impl BemKernel {
         inputs: &[BemInput],
         element_outputs: usize,
     ) -> Result<BemBatch, BemError> {
-        let elements_per_rotor = (self.params.blades * self.params.elements) as usize;
+        let elements_per_rotor = (self.rotor.params.blades * self.rotor.params.elements) as usize;
         if inputs.is_empty() {
             return Ok(BemBatch {
                 elements_per_rotor,
@@ -276,7 +289,7 @@ impl BemKernel {
         let params = BemParams {
             realisations: inputs.len() as u32,
             element_outputs: element_outputs as u32,
-            ..self.params
+            ..self.rotor.params
         };
         let params_buf = uniform(device, "bem params", &params);
         let inputs_buf = storage(device, "bem inputs", inputs);
@@ -287,23 +300,26 @@ impl BemKernel {
             "element out",
             (element_outputs * elements_per_rotor).max(1),
         );
-        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("bem"),
+        let model = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("bem model"),
             layout: &self.pipeline.get_bind_group_layout(0),
+            entries: &self.rotor.entries(&params_buf),
+        });
+        let io = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("bem io"),
+            layout: &self.pipeline.get_bind_group_layout(1),
             entries: &[
-                entry(0, &params_buf),
-                entry(1, &self.elements),
-                entry(2, &inputs_buf),
-                entry(3, &rotor_out),
-                entry(4, &element_out),
+                entry(0, &inputs_buf),
+                entry(1, &rotor_out),
+                entry(2, &element_out),
             ],
         });
         let mut encoder = device.create_command_encoder(&Default::default());
         {
             let mut pass = encoder.begin_compute_pass(&Default::default());
             pass.set_pipeline(&self.pipeline);
-            pass.set_bind_group(0, &bind_group, &[]);
-            pass.set_bind_group(1, &self.polar_group, &[]);
+            pass.set_bind_group(0, &model, &[]);
+            pass.set_bind_group(1, &io, &[]);
             pass.dispatch_workgroups(workgroups, 1, 1);
         }
         let rotor_staging = staging_for(device, &mut encoder, &rotor_out);

@@ -82,3 +82,23 @@ pub fn uniform<T: Pod>(device: &wgpu::Device, label: &str, value: &T) -> wgpu::B
         usage: wgpu::BufferUsages::UNIFORM,
     })
 }
+
+/// The compute pipeline of `source`'s `main`, its bind-group layouts derived from the shader
+/// (only the bindings `main` uses appear in them).
+pub fn compute_pipeline(ctx: &GpuContext, label: &str, source: &str) -> wgpu::ComputePipeline {
+    let module = ctx
+        .device
+        .create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some(label),
+            source: wgpu::ShaderSource::Wgsl(source.into()),
+        });
+    ctx.device
+        .create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+            label: Some(label),
+            layout: None,
+            module: &module,
+            entry_point: Some("main"),
+            compilation_options: Default::default(),
+            cache: None,
+        })
+}

@@ -7,12 +7,13 @@
 //! Every line runs the full Newton budget [`MAX_ITERATIONS`] of the CPU solver (cold start,
 //! the CPU's warm start is not used), so control flow is uniform across lanes.
 
-use crate::gpu::buffers::{entry, output_buffer, read_back, staging_for, storage, uniform};
+use crate::gpu::buffers::{
+    compute_pipeline, entry, output_buffer, read_back, staging_for, storage, uniform,
+};
+use crate::gpu::catenary_source;
 use crate::gpu::context::{GpuContext, GpuError};
 use crate::gpu::layout::{LineOutput, MooringLineGpu, Params, PoseInput, WrenchOutput};
-use crate::gpu::{CATENARY_WGSL, shader_source};
 use crate::model::catenary::{LineProperties, MAX_DECREASE, MAX_HALVINGS, MAX_ITERATIONS, Mooring};
-use wgpu::util::DeviceExt;
 
 /// Converged-residual threshold of the f32 solve, relative to the line length. The CPU's
 /// 1e-10 is below f32 resolution: a converged f32 solve keeps the rounding of x_F, z_F and of
@@ -65,39 +66,49 @@ fn check_properties(p: &LineProperties) -> Result<(), &'static str> {
     Ok(())
 }
 
+/// The lines of `mooring` as the device reads them (`shaders/catenary.wgsl` binding 8), each
+/// checked: a property the f32 solver cannot take is an error naming the line.
+pub fn gpu_lines(mooring: &Mooring) -> Result<Vec<MooringLineGpu>, GpuError> {
+    if mooring.lines.is_empty() {
+        return Err(GpuError::InvalidLine {
+            line: 0,
+            reason: "the mooring system has no lines",
+        });
+    }
+    mooring
+        .lines
+        .iter()
+        .enumerate()
+        .map(|(line, l)| {
+            check_properties(&l.properties)
+                .map_err(|reason| GpuError::InvalidLine { line, reason })?;
+            Ok(MooringLineGpu::from(l))
+        })
+        .collect()
+}
+
+impl Params {
+    /// The solver settings for `lines` lines and a batch of `realisations`.
+    pub fn new(lines: usize, realisations: usize) -> Self {
+        Self {
+            realisations: realisations as u32,
+            lines: lines as u32,
+            max_iterations: MAX_ITERATIONS as u32,
+            max_halvings: MAX_HALVINGS as u32,
+            max_decrease: MAX_DECREASE as f32,
+            relative_tolerance: F32_RELATIVE_TOLERANCE,
+            ..Default::default()
+        }
+    }
+}
+
 impl CatenaryKernel {
     /// Compiles the kernel and uploads `mooring`.
     pub fn new(ctx: &GpuContext, mooring: &Mooring) -> Result<Self, GpuError> {
-        let mut gpu_lines = Vec::with_capacity(mooring.lines.len());
-        for (line, l) in mooring.lines.iter().enumerate() {
-            check_properties(&l.properties)
-                .map_err(|reason| GpuError::InvalidLine { line, reason })?;
-            gpu_lines.push(MooringLineGpu::from(l));
-        }
-        if gpu_lines.is_empty() {
-            return Err(GpuError::InvalidLine {
-                line: 0,
-                reason: "the mooring system has no lines",
-            });
-        }
+        let gpu_lines = gpu_lines(mooring)?;
         let device = &ctx.device;
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("catenary.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(shader_source(CATENARY_WGSL).into()),
-        });
-        let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-            label: Some("catenary"),
-            layout: None,
-            module: &module,
-            entry_point: Some("main"),
-            compilation_options: Default::default(),
-            cache: None,
-        });
-        let lines = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("mooring lines"),
-            contents: bytemuck::cast_slice(&gpu_lines),
-            usage: wgpu::BufferUsages::STORAGE,
-        });
+        let pipeline = compute_pipeline(ctx, "catenary", &catenary_source());
+        let lines = storage(device, "mooring lines", &gpu_lines);
         Ok(Self {
             pipeline,
             lines,
@@ -117,35 +128,31 @@ impl CatenaryKernel {
         }
         let (realisations, workgroups) = self.check_batch(ctx, poses.len())?;
         let device = &ctx.device;
-        let params = Params {
-            realisations,
-            lines: self.line_count,
-            max_iterations: MAX_ITERATIONS as u32,
-            max_halvings: MAX_HALVINGS as u32,
-            max_decrease: MAX_DECREASE as f32,
-            relative_tolerance: F32_RELATIVE_TOLERANCE,
-            ..Default::default()
-        };
+        let params = Params::new(line_count, realisations as usize);
         let params_buf = uniform(device, "catenary params", &params);
         let poses_buf = storage(device, "poses", poses);
         let line_out = output_buffer::<LineOutput>(device, "line out", poses.len() * line_count);
         let wrench_out = output_buffer::<WrenchOutput>(device, "wrench out", poses.len());
-        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("catenary"),
+        let model = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("catenary model"),
             layout: &self.pipeline.get_bind_group_layout(0),
+            entries: &[entry(7, &params_buf), entry(8, &self.lines)],
+        });
+        let io = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("catenary io"),
+            layout: &self.pipeline.get_bind_group_layout(1),
             entries: &[
-                entry(0, &params_buf),
-                entry(1, &self.lines),
-                entry(2, &poses_buf),
-                entry(3, &line_out),
-                entry(4, &wrench_out),
+                entry(0, &poses_buf),
+                entry(1, &wrench_out),
+                entry(8, &line_out),
             ],
         });
         let mut encoder = device.create_command_encoder(&Default::default());
         {
             let mut pass = encoder.begin_compute_pass(&Default::default());
             pass.set_pipeline(&self.pipeline);
-            pass.set_bind_group(0, &bind_group, &[]);
+            pass.set_bind_group(0, &model, &[]);
+            pass.set_bind_group(1, &io, &[]);
             pass.dispatch_workgroups(workgroups, 1, 1);
         }
         let line_staging = staging_for(device, &mut encoder, &line_out);

@@ -20,25 +20,50 @@ pub use context::{AdapterChoice, AdapterDescription, GpuContext, GpuError};
 
 /// `shaders/common.wgsl`: the shared structs and helpers.
 pub const COMMON_WGSL: &str = include_str!("../../shaders/common.wgsl");
-/// `shaders/catenary.wgsl`: the catenary kernel, without [`COMMON_WGSL`].
+/// `shaders/catenary.wgsl`: the catenary model functions.
 pub const CATENARY_WGSL: &str = include_str!("../../shaders/catenary.wgsl");
-/// `shaders/waves.wgsl`: wave kinematics, included by load kernels, without [`COMMON_WGSL`].
+/// `shaders/waves.wgsl`: wave kinematics.
 pub const WAVES_WGSL: &str = include_str!("../../shaders/waves.wgsl");
-/// `shaders/morison.wgsl`: the Morison kernel, without [`COMMON_WGSL`] and [`WAVES_WGSL`].
+/// `shaders/morison.wgsl`: the Morison model functions (needs [`WAVES_WGSL`]).
 pub const MORISON_WGSL: &str = include_str!("../../shaders/morison.wgsl");
-
-/// `shaders/airfoil.wgsl`: polar interpolation, shared by the kernels that need polars.
+/// `shaders/airfoil.wgsl`: polar interpolation.
 pub const AIRFOIL_WGSL: &str = include_str!("../../shaders/airfoil.wgsl");
-/// `shaders/bem.wgsl`: the BEM rotor kernel, without [`COMMON_WGSL`] and [`AIRFOIL_WGSL`].
+/// `shaders/bem.wgsl`: the BEM model functions (needs [`AIRFOIL_WGSL`]).
 pub const BEM_WGSL: &str = include_str!("../../shaders/bem.wgsl");
 
-/// The complete source of a kernel: WGSL has no `#include`, so [`COMMON_WGSL`] is prepended
-/// here, the one place where shader sources are assembled.
-pub fn shader_source(kernel: &str) -> String {
-    format!("{COMMON_WGSL}\n{kernel}")
+/// The entry points, `shaders/kernels/*.wgsl`: each declares its I/O (group 1) and `main`.
+pub mod kernels {
+    /// The standalone catenary kernel.
+    pub const CATENARY: &str = include_str!("../../shaders/kernels/catenary.wgsl");
+    /// The standalone Morison kernel.
+    pub const MORISON: &str = include_str!("../../shaders/kernels/morison.wgsl");
+    /// The standalone BEM kernel.
+    pub const BEM: &str = include_str!("../../shaders/kernels/bem.wgsl");
 }
 
-/// The complete source of the BEM kernel: [`COMMON_WGSL`], [`AIRFOIL_WGSL`], [`BEM_WGSL`].
+/// The complete source of a kernel: WGSL has no `#include`, so [`COMMON_WGSL`] and the model
+/// files `parts` (in dependency order, the entry point last) are joined here, the one place
+/// where shader sources are assembled. Bindings follow one table: group 0 the model
+/// (read-only, shared by all realisations), group 1 the kernel's I/O, group 2 the
+/// realisations' environment (seas, wind).
+pub fn shader_source(parts: &[&str]) -> String {
+    std::iter::once(COMMON_WGSL)
+        .chain(parts.iter().copied())
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// The standalone catenary kernel.
+pub fn catenary_source() -> String {
+    shader_source(&[CATENARY_WGSL, kernels::CATENARY])
+}
+
+/// The standalone Morison kernel.
+pub fn morison_source() -> String {
+    shader_source(&[WAVES_WGSL, MORISON_WGSL, kernels::MORISON])
+}
+
+/// The standalone BEM kernel.
 pub fn bem_source() -> String {
-    shader_source(&format!("{AIRFOIL_WGSL}\n{BEM_WGSL}"))
+    shader_source(&[AIRFOIL_WGSL, BEM_WGSL, kernels::BEM])
 }

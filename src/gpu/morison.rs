@@ -20,12 +20,14 @@
 //! Measured on lavapipe (tests/gpu_parity_morison.rs, OC3, JONSWAP Hs 1–8 m, Tp 6–14 s,
 //! t ≤ 600 s): max force error 1.0e-6 of Σ|f_p| with this scheme, 4.9–5.4e-5 with ω t in f32.
 
-use crate::gpu::buffers::{entry, read_back, storage};
+use crate::gpu::buffers::{
+    compute_pipeline, entry, output_buffer, read_back, staging_for, storage, uniform,
+};
 use crate::gpu::context::{GpuContext, GpuError};
 use crate::gpu::layout::{
     MorisonInput, MorisonOutput, MorisonParams, PoseInput, SeaGpu, StripGpu, WaveComponentGpu,
 };
-use crate::gpu::{MORISON_WGSL, WAVES_WGSL, shader_source};
+use crate::gpu::morison_source;
 use crate::model::Environment;
 use crate::model::frame::Motion;
 use crate::model::morison::Morison;
@@ -33,7 +35,6 @@ use crate::model::waves::{CurrentProfile, Sea, WaveComponent};
 use bytemuck::Pod;
 use nalgebra::Matrix6;
 use std::f64::consts::{PI, TAU};
-use wgpu::util::DeviceExt;
 
 /// Invocations per workgroup, `@workgroup_size` of `shaders/morison.wgsl`.
 const WORKGROUP_SIZE: u32 = 64;
@@ -97,6 +98,77 @@ impl MorisonOutput {
     }
 }
 
+/// The realisations' seas on the device: the environment group (2) of `shaders/waves.wgsl`,
+/// bindings 0 (one [`SeaGpu`] per realisation) and 1 (their components, concatenated).
+#[derive(Debug)]
+pub struct SeaData {
+    seas: wgpu::Buffer,
+    components: wgpu::Buffer,
+    /// Most components of any sea.
+    pub most_components: usize,
+}
+
+impl SeaData {
+    /// Uploads `seas` (one per realisation) with time quantum τ = `time_quantum` (s).
+    pub fn new(ctx: &GpuContext, seas: &[Sea], time_quantum: f64) -> Result<Self, GpuError> {
+        let mut components = Vec::new();
+        let mut sea_params = Vec::with_capacity(seas.len());
+        for sea in seas {
+            sea_params.push(sea_gpu(sea, components.len() as u32));
+            components.extend(
+                sea.components
+                    .iter()
+                    .map(|c| WaveComponentGpu::new(sea, c, time_quantum)),
+            );
+        }
+        // Empty storage bindings are not allowed; a zero record is never read.
+        if components.is_empty() {
+            components.push(WaveComponentGpu::default());
+        }
+        check_binding(ctx, "wave component bytes", &components)?;
+        Ok(Self {
+            seas: storage(&ctx.device, "seas", &sea_params),
+            components: storage(&ctx.device, "wave components", &components),
+            most_components: seas.iter().map(|s| s.components.len()).max().unwrap_or(0),
+        })
+    }
+
+    /// The environment-group entries of the seas.
+    pub fn entries(&self) -> [wgpu::BindGroupEntry<'_>; 2] {
+        [entry(0, &self.seas), entry(1, &self.components)]
+    }
+}
+
+impl MorisonParams {
+    /// The strip model `morison` in `env`, for a batch of `realisations`.
+    pub fn new(morison: &Morison, env: &Environment, realisations: usize) -> Self {
+        let c = &morison.coefficients;
+        Self {
+            realisations: realisations as u32,
+            strips: morison.strips.len() as u32,
+            water_density: env.water_density as f32,
+            drag: c.drag as f32,
+            added_mass: c.added_mass as f32,
+            keel_drag: c.keel_drag as f32,
+            keel_z: morison.keel_z as f32,
+            keel_area: morison.keel_area as f32,
+            keel_added_volume: morison.keel_added_volume as f32,
+            ..Default::default()
+        }
+    }
+}
+
+/// Loop trips of one `morison_loads` call: (strips + 1) × (components + 1) + 21.
+pub fn morison_loop_trips(strips: usize, components: usize) -> u64 {
+    (strips as u64 + 1) * (components as u64 + 1) + 21
+}
+
+/// The strips of `morison` as the device reads them (`shaders/morison.wgsl` binding 6).
+pub fn strips(ctx: &GpuContext, morison: &Morison) -> wgpu::Buffer {
+    let strips: Vec<StripGpu> = morison.strips.iter().map(StripGpu::from).collect();
+    storage(&ctx.device, "strips", &strips)
+}
+
 /// The Morison kernel with the spar and the realisations' seas resident on the device.
 #[derive(Debug)]
 pub struct MorisonKernel {
@@ -119,9 +191,8 @@ impl MorisonKernel {
         seas: &[Sea],
         time_quantum: f64,
     ) -> Result<Self, GpuError> {
-        let strips: Vec<StripGpu> = morison.strips.iter().map(StripGpu::from).collect();
-        let most = seas.iter().map(|s| s.components.len()).max().unwrap_or(0) as u64;
-        let iterations = (strips.len() as u64 + 1) * (most + 1) + 21;
+        let sea_data = SeaData::new(ctx, seas, time_quantum)?;
+        let iterations = morison_loop_trips(morison.strips.len(), sea_data.most_components);
         if iterations > MAX_LOOP_ITERATIONS {
             return Err(GpuError::BatchTooLarge {
                 what: "loop iterations per invocation ((strips + 1) × (components + 1) + 21)",
@@ -129,60 +200,17 @@ impl MorisonKernel {
                 limit: MAX_LOOP_ITERATIONS,
             });
         }
-        let mut components = Vec::new();
-        let mut sea_params = Vec::with_capacity(seas.len());
-        for sea in seas {
-            sea_params.push(sea_gpu(sea, components.len() as u32));
-            components.extend(
-                sea.components
-                    .iter()
-                    .map(|c| WaveComponentGpu::new(sea, c, time_quantum)),
-            );
-        }
-        // Empty storage bindings are not allowed; a zero record is never read.
-        if components.is_empty() {
-            components.push(WaveComponentGpu::default());
-        }
-        let c = &morison.coefficients;
-        let params = MorisonParams {
-            realisations: seas.len() as u32,
-            strips: strips.len() as u32,
-            water_density: env.water_density as f32,
-            drag: c.drag as f32,
-            added_mass: c.added_mass as f32,
-            keel_drag: c.keel_drag as f32,
-            keel_z: morison.keel_z as f32,
-            keel_area: morison.keel_area as f32,
-            keel_added_volume: morison.keel_added_volume as f32,
-            ..Default::default()
-        };
-        let device = &ctx.device;
-        check_binding(ctx, "wave component bytes", &components)?;
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("morison.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(morison_source().into()),
-        });
-        let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-            label: Some("morison"),
-            layout: None,
-            module: &module,
-            entry_point: Some("main"),
-            compilation_options: Default::default(),
-            cache: None,
-        });
-        let strips = storage(device, "strips", &strips);
-        let sea_buf = storage(device, "seas", &sea_params);
-        let component_buf = storage(device, "wave components", &components);
-        let seas = device.create_bind_group(&wgpu::BindGroupDescriptor {
+        let pipeline = compute_pipeline(ctx, "morison", &morison_source());
+        let sea_group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("seas"),
-            layout: &pipeline.get_bind_group_layout(1),
-            entries: &[entry(0, &sea_buf), entry(1, &component_buf)],
+            layout: &pipeline.get_bind_group_layout(2),
+            entries: &sea_data.entries(),
         });
         Ok(Self {
             pipeline,
-            params,
-            strips,
-            seas,
+            params: MorisonParams::new(morison, env, seas.len()),
+            strips: strips(ctx, morison),
+            seas: sea_group,
             time_quantum,
         })
     }
@@ -221,52 +249,32 @@ impl MorisonKernel {
             });
         }
         let device = &ctx.device;
-        let params = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("morison params"),
-            contents: bytemuck::bytes_of(&self.params),
-            usage: wgpu::BufferUsages::UNIFORM,
-        });
+        let params = uniform(device, "morison params", &self.params);
         let input_buf = storage(device, "morison inputs", inputs);
-        let size = (inputs.len() * size_of::<MorisonOutput>()) as u64;
-        let output = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("morison outputs"),
-            size,
-            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
-            mapped_at_creation: false,
-        });
-        let staging = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("morison readback"),
-            size,
-            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("morison"),
+        let output = output_buffer::<MorisonOutput>(device, "morison outputs", inputs.len());
+        let model = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("morison model"),
             layout: &self.pipeline.get_bind_group_layout(0),
-            entries: &[
-                entry(0, &params),
-                entry(1, &self.strips),
-                entry(2, &input_buf),
-                entry(3, &output),
-            ],
+            entries: &[entry(5, &params), entry(6, &self.strips)],
+        });
+        let io = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("morison io"),
+            layout: &self.pipeline.get_bind_group_layout(1),
+            entries: &[entry(0, &input_buf), entry(1, &output)],
         });
         let mut encoder = device.create_command_encoder(&Default::default());
         {
             let mut pass = encoder.begin_compute_pass(&Default::default());
             pass.set_pipeline(&self.pipeline);
-            pass.set_bind_group(0, &bind_group, &[]);
-            pass.set_bind_group(1, &self.seas, &[]);
+            pass.set_bind_group(0, &model, &[]);
+            pass.set_bind_group(1, &io, &[]);
+            pass.set_bind_group(2, &self.seas, &[]);
             pass.dispatch_workgroups(workgroups as u32, 1, 1);
         }
-        encoder.copy_buffer_to_buffer(&output, 0, &staging, 0, size);
+        let staging = staging_for(device, &mut encoder, &output);
         ctx.queue.submit([encoder.finish()]);
         read_back(ctx, &staging)
     }
-}
-
-/// The complete kernel source: common.wgsl, waves.wgsl, morison.wgsl.
-pub fn morison_source() -> String {
-    shader_source(&format!("{WAVES_WGSL}\n{MORISON_WGSL}"))
 }
 
 /// A sea's record, its components starting at `first`.

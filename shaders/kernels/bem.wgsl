@@ -1,0 +1,31 @@
+// Standalone BEM kernel for the parity tests: the rotor loads of a batch of realisations
+// (shaders/bem.wgsl's `rotor_loads`) and, for the first `bem.element_outputs`, every element's
+// solution. Its I/O is the kernel group (1); common.wgsl, airfoil.wgsl and bem.wgsl are
+// prepended by src/gpu/mod.rs.
+
+@group(1) @binding(0) var<storage, read> inputs: array<BemInput>;
+@group(1) @binding(1) var<storage, read_write> outputs: array<BemOutput>;
+@group(1) @binding(2) var<storage, read_write> element_out: array<ElementOutput>;
+
+// Every element's solution of realisation `r`, blade-major.
+fn write_elements(r: u32) {
+    let input = inputs[r];
+    let frame = rotor_frame(input);
+    for (var blade = 0u; blade < bem.blades; blade++) {
+        let axes = blade_axes_of(input, blade);
+        for (var i = 0u; i < bem.elements; i++) {
+            element_out[(r * bem.blades + blade) * bem.elements + i] =
+                element_load(input, frame, axes, i);
+        }
+    }
+}
+
+@compute @workgroup_size(64)
+fn main(@builtin(global_invocation_id) id: vec3<u32>) {
+    if id.x < bem.realisations {
+        outputs[id.x] = rotor_loads(inputs[id.x]).out;
+        if id.x < bem.element_outputs {
+            write_elements(id.x);
+        }
+    }
+}
