@@ -96,6 +96,15 @@ fn rotate_body_to_inertial(angles: vec3<f32>, p: vec3<f32>) -> vec3<f32> {
     );
 }
 
+// [e]x, the matrix of e x (src/model/rigid_body.rs `skew`).
+fn cross_matrix(e: vec3<f32>) -> mat3x3<f32> {
+    return mat3x3<f32>(
+        vec3<f32>(0.0, e.z, -e.y),
+        vec3<f32>(-e.z, 0.0, e.x),
+        vec3<f32>(e.y, -e.x, 0.0),
+    );
+}
+
 // ---- Morison strips and wave kinematics (src/gpu/morison.rs, shaders/waves.wgsl,
 // shaders/morison.wgsl) ----
 
@@ -314,3 +323,133 @@ struct ElementOutput {
     converged: u32,
     _pad0: u32,
 }
+
+// ---- The coupled simulation (src/gpu/simulation.rs; shaders/rigid_body.wgsl, structural.wgsl,
+// coupled.wgsl, rk4.wgsl, kernels/simulate.wgsl) ----
+
+// Mass, centre of mass and inertia about the centre of mass, body frame
+// (src/model/rigid_body.rs `MassProperties`).
+struct MassGpu {
+    mass: f32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
+    // Centre of mass relative to the PRP, m (w unused).
+    cg: vec4<f32>,
+    // Inertia about the centre of mass, columns (w unused), kg m^2.
+    inertia: array<vec4<f32>, 3>,
+}
+
+// Everything the simulation needs beyond the load models' own data (model group, binding 12).
+struct SimParams {
+    realisations: u32,
+    // Steps of the run; output sample every `output_every` steps.
+    total_steps: u32,
+    output_every: u32,
+    // RK4 stages and output evaluations run per dispatch (the loop budget).
+    evaluations: u32,
+    // Output channels; fatigue channels (their indices in `fatigue_channels`); turning points
+    // kept per fatigue channel; output samples of a kept series.
+    channels: u32,
+    fatigue: u32,
+    turning_capacity: u32,
+    samples: u32,
+    // Step, s; gravity, m/s^2; 1 when the gyroscopic moment is on; mooring lines.
+    dt: f32,
+    gravity: f32,
+    gyroscopic: u32,
+    lines: u32,
+    // Divergence limits: |roll|, |pitch| (rad), |heave| (m, the draft), |rotor speed| (rad/s).
+    max_tilt: f32,
+    max_heave: f32,
+    max_rotor_speed: f32,
+    // Power-law shear exponent of the wind.
+    shear_exponent: f32,
+    // Drivetrain (src/model/rigid_body.rs `Drivetrain`): gearbox ratio N, J_r + N^2 J_g,
+    // J_r + N J_g, J_r (kg m^2), efficiency, rotor mass (kg).
+    gearbox_ratio: f32,
+    shaft_inertia: f32,
+    spin_inertia: f32,
+    rotor_inertia: f32,
+    generator_efficiency: f32,
+    rotor_mass: f32,
+    // Tower-base height (body frame, m); blade first and second mass moments about the root.
+    tower_base_z: f32,
+    blade_first_moment: f32,
+    blade_second_moment: f32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
+    // The whole floating system and the topside above the tower base.
+    structure: MassGpu,
+    topside: MassGpu,
+    // OC3's additional linear damping and stiffness, surge..yaw (w of the second unused).
+    damping: array<vec4<f32>, 2>,
+    stiffness: array<vec4<f32>, 2>,
+}
+
+// The 14 continuous states (src/model/coupled.rs `State`), w components unused.
+struct StateGpu {
+    position: vec4<f32>,
+    angles: vec4<f32>,
+    velocity: vec4<f32>,
+    omega: vec4<f32>,
+    azimuth: f32,
+    speed: f32,
+    _pad0: u32,
+    _pad1: u32,
+}
+
+// One realisation's progress, kept between dispatches: the state at the start of the step,
+// the RK4 stage sums, the controller's states (filtered speed, integral, pitch, torque) and
+// where it stands.
+struct SimState {
+    x: StateGpu,
+    k_sum: StateGpu,
+    k_prev: StateGpu,
+    controller: vec4<f32>,
+    // Step about to be taken; SIM_PHASE_*; SIM_RUNNING, SIM_DONE or SIM_DIVERGED.
+    step: u32,
+    phase: u32,
+    status: u32,
+    // Output samples taken; slot of the kept series (SIM_NOT_KEPT when none).
+    samples: u32,
+    keep_slot: u32,
+    // Why and when it diverged: SIM_CAUSE_*, its number (component, degrees, m, rpm, line),
+    // the step at whose start (or, for a state found absurd, end) it failed.
+    cause: u32,
+    cause_value: f32,
+    fail_step: u32,
+}
+
+// One channel's running statistics (Welford; src/stats/running.rs `Running`).
+struct ChannelStats {
+    min: f32,
+    max: f32,
+    mean: f32,
+    m2: f32,
+}
+
+// One fatigue channel's turning-point buffer (src/stats/rainflow.rs `TurningPoints`).
+struct TurningMeta {
+    count: u32,
+    overflowed: u32,
+    samples: u32,
+    _pad0: u32,
+}
+
+const SIM_RUNNING: u32 = 0u;
+const SIM_DONE: u32 = 1u;
+const SIM_DIVERGED: u32 = 2u;
+const SIM_NOT_KEPT: u32 = 0xffffffffu;
+// Before the step: output sample and controller; then the four RK4 stages.
+const SIM_PHASE_SAMPLE: u32 = 0u;
+const SIM_PHASE_K1: u32 = 1u;
+const SIM_CAUSE_NONE: u32 = 0u;
+const SIM_CAUSE_NOT_FINITE: u32 = 1u;
+const SIM_CAUSE_ROLL: u32 = 2u;
+const SIM_CAUSE_PITCH: u32 = 3u;
+const SIM_CAUSE_HEAVE: u32 = 4u;
+const SIM_CAUSE_ROTOR_SPEED: u32 = 5u;
+const SIM_CAUSE_MOORING: u32 = 6u;
+const SIM_CAUSE_SINGULAR: u32 = 7u;

@@ -127,15 +127,6 @@ fn add_keel(sum: ptr<function, Sum>, f: Frame, kin: Kinematics) {
     (*sum).keel_mass += keel_mass;
 }
 
-// [e]x, the matrix of e x .
-fn cross_matrix(e: vec3<f32>) -> mat3x3<f32> {
-    return mat3x3<f32>(
-        vec3<f32>(0.0, e.z, -e.y),
-        vec3<f32>(-e.z, 0.0, e.x),
-        vec3<f32>(e.y, -e.x, 0.0),
-    );
-}
-
 // Entry (i, j), i <= j, of the added-mass matrix
 // [m Q + m_keel e e^T, -(m z)[e]x; (m z)[e]x, (m z^2) Q] (matrices indexed [column][row]).
 fn added_mass_entry(s: Sum, f: Frame, i: u32, j: u32) -> f32 {

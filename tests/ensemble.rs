@@ -2,7 +2,7 @@
 //! batch it ran in or the thread count; the per-realisation table has every channel's
 //! statistics with units.
 
-use fowt::ensemble::{realisations_table, run_cpu};
+use fowt::ensemble::{Backend, realisations_table, run_cpu};
 use fowt::scenario;
 use std::path::Path;
 use std::process::Command;
@@ -234,13 +234,13 @@ fn the_union_of_shards_is_the_unsharded_run_bit_for_bit() {
     use fowt::ensemble::runner::{self, Shard, concat_sorted};
     let s = turbulent();
     let whole = scratch("whole");
-    let file = runner::run(&s, &plan(&whole, Shard::all(), false), &mut |_| {}).unwrap();
+    let file = runner::run(&s, &plan(&whole, Shard::all(), false), &Backend::Cpu, &mut |_| {}).unwrap();
     let reference = fowt::output::read_parquet(&file).unwrap().0;
     let sharded = scratch("sharded");
     let parts: Vec<_> = (1..=3)
         .map(|k| {
             let shard = Shard::parse(&format!("{k}/3")).unwrap();
-            let f = runner::run(&s, &plan(&sharded, shard, false), &mut |_| {});
+            let f = runner::run(&s, &plan(&sharded, shard, false), &Backend::Cpu, &mut |_| {});
             fowt::output::read_parquet(&f.unwrap()).unwrap().0
         })
         .collect();
@@ -260,6 +260,7 @@ fn an_interrupted_run_resumes_without_loss_or_corruption() {
         let f = fowt::ensemble::runner::run(
             &turbulent(),
             &plan(&d, fowt::ensemble::runner::Shard::all(), false),
+            &Backend::Cpu,
             &mut |_| {},
         );
         fowt::output::read_parquet(&f.unwrap()).unwrap().0

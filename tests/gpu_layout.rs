@@ -211,6 +211,80 @@ fn rust_layouts() -> Vec<RustLayout> {
             converged,
             _pad0
         }),
+        // The coupled simulation.
+        rust_layout!(MassGpu {
+            mass,
+            _pad0,
+            _pad1,
+            _pad2,
+            cg,
+            inertia
+        }),
+        rust_layout!(SimParams {
+            realisations,
+            total_steps,
+            output_every,
+            evaluations,
+            channels,
+            fatigue,
+            turning_capacity,
+            samples,
+            dt,
+            gravity,
+            gyroscopic,
+            lines,
+            max_tilt,
+            max_heave,
+            max_rotor_speed,
+            shear_exponent,
+            gearbox_ratio,
+            shaft_inertia,
+            spin_inertia,
+            rotor_inertia,
+            generator_efficiency,
+            rotor_mass,
+            tower_base_z,
+            blade_first_moment,
+            blade_second_moment,
+            _pad0,
+            _pad1,
+            _pad2,
+            structure,
+            topside,
+            damping,
+            stiffness
+        }),
+        rust_layout!(StateGpu {
+            position,
+            angles,
+            velocity,
+            omega,
+            azimuth,
+            speed,
+            _pad0,
+            _pad1
+        }),
+        rust_layout!(SimState {
+            x,
+            k_sum,
+            k_prev,
+            controller,
+            step,
+            phase,
+            status,
+            samples,
+            keep_slot,
+            cause,
+            cause_value,
+            fail_step
+        }),
+        rust_layout!(ChannelStats { min, max, mean, m2 }),
+        rust_layout!(TurningMeta {
+            count,
+            overflowed,
+            samples,
+            _pad0
+        }),
     ]
 }
 

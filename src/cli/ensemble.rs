@@ -1,7 +1,9 @@
 //! `fowt ensemble`: N realisations of one load case; one row of statistics per realisation.
 
 use super::ScenarioArgs;
+use crate::ensemble::Backend as Runner;
 use crate::ensemble::runner::{self, Plan, Progress, Shard};
+use crate::gpu::simulation::GpuSettings;
 use crate::gpu::context::{AdapterChoice, GpuContext};
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -10,6 +12,8 @@ use std::path::PathBuf;
 
 /// Realisations of a scenario without an `[ensemble]` study.
 const DEFAULT_REALISATIONS: u64 = 8;
+/// Realisations per batch on the GPU: one dispatch of 1024 invocations, written as one part.
+const GPU_BATCH: usize = 1024;
 
 /// Which runner simulates the ensemble.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
@@ -52,7 +56,7 @@ pub struct EnsembleArgs {
     #[arg(long)]
     resume: bool,
     /// Realisations per batch (each batch is written as soon as it finishes); default: 4 per
-    /// thread.
+    /// thread on the CPU, 1024 on the GPU.
     #[arg(long)]
     batch_size: Option<usize>,
 }
@@ -74,27 +78,33 @@ pub fn run(a: &EnsembleArgs) -> Result<(), Box<dyn std::error::Error>> {
         return Err(format!("--keep-series {i}: only realisations 0..{count} run").into());
     }
     let threads = rayon::current_num_threads();
-    match a.backend {
-        Backend::Cpu => eprintln!("backend cpu: {threads} threads"),
+    let gpu = match a.backend {
+        Backend::Cpu => {
+            eprintln!("backend cpu: {threads} threads");
+            None
+        }
         Backend::Gpu => {
-            return Err(
-                "--backend gpu: the GPU ensemble runner is not complete yet (the catenary, \
-                 Morison/wave and BEM load kernels are ported and verified, the coupled step \
-                 is not); use --backend cpu or auto"
-                    .into(),
-            );
+            let ctx = GpuContext::from_env()?;
+            eprintln!("backend gpu: {}", ctx.adapter);
+            Some(ctx)
         }
         Backend::Auto => match GpuContext::new(AdapterChoice::Hardware) {
-            Ok(ctx) => eprintln!(
-                "backend auto: hardware adapter {} found, but the GPU ensemble kernels are not \
-                 complete yet; running on the CPU with {threads} threads",
-                ctx.adapter
-            ),
-            Err(e) => eprintln!(
-                "backend auto: no hardware GPU ({e}); running on the CPU with {threads} threads"
-            ),
+            Ok(ctx) => {
+                eprintln!("backend auto: hardware adapter {}; running on the GPU", ctx.adapter);
+                Some(ctx)
+            }
+            Err(e) => {
+                eprintln!(
+                    "backend auto: no hardware GPU ({e}); running on the CPU with {threads} threads"
+                );
+                None
+            }
         },
-    }
+    };
+    let runner = match &gpu {
+        Some(ctx) => Runner::Gpu(ctx, GpuSettings::default()),
+        None => Runner::Cpu,
+    };
     let shard = match &a.shard {
         Some(spec) => Shard::parse(spec)?,
         None => Shard::from_slurm().transpose()?.unwrap_or_else(Shard::all),
@@ -103,7 +113,10 @@ pub fn run(a: &EnsembleArgs) -> Result<(), Box<dyn std::error::Error>> {
         out: a.out.clone(),
         realisations: count,
         shard,
-        batch_size: a.batch_size.unwrap_or(4 * threads),
+        batch_size: a.batch_size.unwrap_or(match runner {
+            Runner::Cpu => 4 * threads,
+            Runner::Gpu(..) => GPU_BATCH,
+        }),
         resume: a.resume,
         keep_series: a.keep_series.clone(),
     };
@@ -136,7 +149,7 @@ pub fn run(a: &EnsembleArgs) -> Result<(), Box<dyn std::error::Error>> {
             ),
         }
     };
-    let file = runner::run(&s, &plan, &mut report)?;
+    let file = runner::run(&s, &plan, &runner, &mut report)?;
     if let Some(bar) = &bar {
         bar.finish();
     }

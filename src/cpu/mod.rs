@@ -180,7 +180,7 @@ pub fn run(s: &Scenario, options: &RunOptions) -> RunOutput {
         if let Some(cause) = absurd(&sys, &x) {
             status = Status::Diverged {
                 time: t + dt,
-                cause,
+                cause: cause.to_string(),
             };
             break;
         }
@@ -188,28 +188,71 @@ pub fn run(s: &Scenario, options: &RunOptions) -> RunOutput {
     RunOutput { record, status }
 }
 
-/// Why a state is not physical any more, if it is not.
-fn absurd(sys: &System, x: &State) -> Option<String> {
-    if let Some(i) = x.iter().position(|v| !v.is_finite()) {
-        return Some(format!("state component {i} is not finite"));
+/// Why a state is not physical any more: the causes both runners report, worded once.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Absurd {
+    /// A state component (index into [`coupled::State`]) is NaN or infinite.
+    NotFinite(usize),
+    /// |roll| or |pitch| beyond [`MAX_TILT_DEG`].
+    Tilt {
+        /// "roll" or "pitch".
+        dof: &'static str,
+        /// The angle, deg.
+        degrees: f64,
+    },
+    /// |heave| beyond the draft.
+    Heave {
+        /// Heave, m.
+        metres: f64,
+        /// Draft, m.
+        draft: f64,
+    },
+    /// |rotor speed| beyond [`MAX_ROTOR_RPM`].
+    RotorSpeed {
+        /// Rotor speed, rpm.
+        rpm: f64,
+    },
+}
+
+impl std::fmt::Display for Absurd {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match *self {
+            Absurd::NotFinite(i) => write!(f, "state component {i} is not finite"),
+            Absurd::Tilt { dof, degrees } => write!(
+                f,
+                "platform {dof} {degrees:.1} deg exceeds {MAX_TILT_DEG} deg"
+            ),
+            Absurd::Heave { metres, draft } => {
+                write!(f, "heave {metres:.1} m exceeds the draft {draft} m")
+            }
+            Absurd::RotorSpeed { rpm } => {
+                write!(f, "rotor speed {rpm:.1} rpm exceeds {MAX_ROTOR_RPM} rpm")
+            }
+        }
     }
-    for (i, name) in [(3, "roll"), (4, "pitch")] {
-        if x[i].to_degrees().abs() > MAX_TILT_DEG {
-            return Some(format!(
-                "platform {name} {:.1} deg exceeds {MAX_TILT_DEG} deg",
-                x[i].to_degrees()
-            ));
+}
+
+/// Why a state is not physical any more, if it is not.
+fn absurd(sys: &System, x: &State) -> Option<Absurd> {
+    if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+        return Some(Absurd::NotFinite(i));
+    }
+    for (i, dof) in [(3, "roll"), (4, "pitch")] {
+        let degrees = x[i].to_degrees();
+        if degrees.abs() > MAX_TILT_DEG {
+            return Some(Absurd::Tilt { dof, degrees });
         }
     }
     let draft = -sys.spar.z[0];
     if x[2].abs() > draft {
-        return Some(format!("heave {:.1} m exceeds the draft {draft} m", x[2]));
+        return Some(Absurd::Heave {
+            metres: x[2],
+            draft,
+        });
     }
     let rpm = x[coupled::ROTOR_SPEED] * 30.0 / PI;
     if rpm.abs() > MAX_ROTOR_RPM {
-        return Some(format!(
-            "rotor speed {rpm:.1} rpm exceeds {MAX_ROTOR_RPM} rpm"
-        ));
+        return Some(Absurd::RotorSpeed { rpm });
     }
     None
 }

@@ -11,6 +11,9 @@ pub mod study;
 
 use crate::channels::Channel;
 use crate::cpu::{self, Record, RunOptions, Status};
+use crate::gpu::GpuError;
+use crate::gpu::context::GpuContext;
+use crate::gpu::simulation::{GpuSettings, run_gpu};
 use crate::output::{Column, ColumnData, Table};
 use crate::scenario::Scenario;
 use crate::stats::fatigue::{WOHLER_EXPONENTS, del};
@@ -35,6 +38,31 @@ pub struct Realisation {
     pub dels: Vec<[f64; 4]>,
     /// The full series, when it was asked for.
     pub series: Option<Record>,
+}
+
+/// Where the realisations of an ensemble run.
+#[derive(Debug, Clone, Copy)]
+pub enum Backend<'a> {
+    /// The f64 CPU reference, in parallel ([`run_cpu`]).
+    Cpu,
+    /// The f32 GPU runner ([`crate::gpu::simulation::run_gpu`]).
+    Gpu(&'a GpuContext, GpuSettings),
+}
+
+impl Backend<'_> {
+    /// Runs realisations `indices` of `scenario`, keeping the series of those in `keep`;
+    /// results in the order of `indices`.
+    pub fn run(
+        &self,
+        scenario: &Scenario,
+        indices: &[u64],
+        keep: &[u64],
+    ) -> Result<Vec<Realisation>, GpuError> {
+        match self {
+            Backend::Cpu => Ok(run_cpu(scenario, indices, keep)),
+            Backend::Gpu(ctx, settings) => run_gpu(ctx, scenario, indices, keep, settings),
+        }
+    }
 }
 
 /// Runs realisations `indices` of `scenario` on the CPU, in parallel; keeps the full series

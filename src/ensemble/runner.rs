@@ -13,7 +13,7 @@
 //! - **Resume.** `--resume` reads every `realisations*.parquet` in the folder, checks that it
 //!   belongs to the same scenario, seed and count, and runs only the missing indices of the shard.
 
-use super::{Realisation, realisations_table, run_cpu};
+use super::{Backend, Realisation, realisations_table};
 use crate::channels::channels;
 use crate::cpu::Status;
 use crate::output::run::{metadata, write_record};
@@ -49,6 +49,9 @@ pub enum EnsembleError {
     /// The folder cannot be listed or created.
     #[error("{0}: {1}")]
     Io(PathBuf, std::io::Error),
+    /// The GPU runner failed.
+    #[error("GPU: {0}")]
+    Gpu(#[from] crate::gpu::GpuError),
 }
 
 impl Shard {
@@ -129,10 +132,11 @@ pub struct Progress {
     pub diverged: u64,
 }
 
-/// Runs the plan; calls `progress` after every batch; returns the final file.
+/// Runs the plan on `backend`; calls `progress` after every batch; returns the final file.
 pub fn run(
     s: &Scenario,
     plan: &Plan,
+    backend: &Backend,
     progress: &mut dyn FnMut(Progress),
 ) -> Result<PathBuf, EnsembleError> {
     std::fs::create_dir_all(&plan.out).map_err(|e| EnsembleError::Io(plan.out.clone(), e))?;
@@ -170,7 +174,7 @@ pub fn run(
     let mut finished = (shard.len() - pending.len()) as u64;
     let mut diverged = 0;
     for batch in pending.chunks(plan.batch_size.max(1)) {
-        let rows: Vec<Realisation> = run_cpu(s, batch, &plan.keep_series);
+        let rows: Vec<Realisation> = backend.run(s, batch, &plan.keep_series)?;
         for r in &rows {
             if let Some(series) = &r.series {
                 write_record(

@@ -111,6 +111,23 @@ pub enum GpuError {
         /// What is wrong with it.
         reason: &'static str,
     },
+    /// A realisation was still running after the last dispatch: the driver cut the
+    /// kernel's loops short (lavapipe does so silently past 65 535 iterations).
+    #[error(
+        "realisation {realisation} stopped at step {step} of {steps} on the device: its loops \
+         were cut short by the driver"
+    )]
+    Truncated {
+        /// Realisation index.
+        realisation: u64,
+        /// Step the device reached.
+        step: u64,
+        /// Steps of the run.
+        steps: u64,
+    },
+    /// The model cannot be uploaded.
+    #[error("model: {0}")]
+    Model(String),
     /// A batch exceeds a device limit; split it.
     #[error("{what} = {value} exceeds the device limit {limit}; split the batch")]
     BatchTooLarge {

@@ -605,3 +605,183 @@ mod tests {
         assert_eq!(q.rotation, [0.1, 0.2, 0.3, 0.0]);
     }
 }
+
+// ---- The coupled simulation (src/gpu/simulation.rs, shaders/kernels/simulate.wgsl) ----
+
+/// Mass, centre of mass and inertia about the centre of mass, body frame, f32
+/// ([`crate::model::rigid_body::MassProperties`]).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
+pub struct MassGpu {
+    /// kg.
+    pub mass: f32,
+    /// Padding.
+    pub _pad0: u32,
+    /// Padding.
+    pub _pad1: u32,
+    /// Padding.
+    pub _pad2: u32,
+    /// Centre of mass relative to the PRP, m (w unused).
+    pub cg: [f32; 4],
+    /// Inertia about the centre of mass, columns (w unused), kg·m².
+    pub inertia: [[f32; 4]; 3],
+}
+
+/// Everything the simulation kernel needs beyond the load models' own data (a uniform).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
+pub struct SimParams {
+    /// Realisations in the batch.
+    pub realisations: u32,
+    /// Steps of the run.
+    pub total_steps: u32,
+    /// Steps between output samples.
+    pub output_every: u32,
+    /// RK4 stages and output evaluations per dispatch.
+    pub evaluations: u32,
+    /// Output channels.
+    pub channels: u32,
+    /// Fatigue channels.
+    pub fatigue: u32,
+    /// Turning points kept per fatigue channel.
+    pub turning_capacity: u32,
+    /// Output samples of the run.
+    pub samples: u32,
+    /// Step, s.
+    pub dt: f32,
+    /// m/s².
+    pub gravity: f32,
+    /// 1 when the gyroscopic moment is on.
+    pub gyroscopic: u32,
+    /// Mooring lines.
+    pub lines: u32,
+    /// Largest |roll| or |pitch| before a realisation diverges, rad.
+    pub max_tilt: f32,
+    /// Largest |heave|, m (the draft).
+    pub max_heave: f32,
+    /// Largest |rotor speed|, rad/s.
+    pub max_rotor_speed: f32,
+    /// Power-law wind shear exponent.
+    pub shear_exponent: f32,
+    /// Gearbox ratio N.
+    pub gearbox_ratio: f32,
+    /// J_r + N² J_g, kg·m².
+    pub shaft_inertia: f32,
+    /// J_r + N J_g, kg·m².
+    pub spin_inertia: f32,
+    /// J_r, kg·m².
+    pub rotor_inertia: f32,
+    /// Generator efficiency.
+    pub generator_efficiency: f32,
+    /// Rotor mass, kg.
+    pub rotor_mass: f32,
+    /// Tower-base height, body frame, m.
+    pub tower_base_z: f32,
+    /// Blade first mass moment about the root, kg·m.
+    pub blade_first_moment: f32,
+    /// Blade second mass moment about the root, kg·m².
+    pub blade_second_moment: f32,
+    /// Padding.
+    pub _pad0: u32,
+    /// Padding.
+    pub _pad1: u32,
+    /// Padding.
+    pub _pad2: u32,
+    /// The whole floating system.
+    pub structure: MassGpu,
+    /// Tower, nacelle and rotor above the tower base.
+    pub topside: MassGpu,
+    /// OC3 additional linear damping, surge..yaw.
+    pub damping: [[f32; 4]; 2],
+    /// OC3 additional linear stiffness, surge..yaw.
+    pub stiffness: [[f32; 4]; 2],
+}
+
+/// The 14 continuous states of [`crate::model::coupled::State`], f32, vec4-padded.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
+pub struct StateGpu {
+    /// Surge, sway, heave, m.
+    pub position: [f32; 4],
+    /// Roll, pitch, yaw, rad.
+    pub angles: [f32; 4],
+    /// PRP velocity, inertial, m/s.
+    pub velocity: [f32; 4],
+    /// Angular velocity, inertial, rad/s.
+    pub omega: [f32; 4],
+    /// Rotor azimuth, rad (wrapped to [0, 2π) on the device).
+    pub azimuth: f32,
+    /// Rotor speed, rad/s.
+    pub speed: f32,
+    /// Padding.
+    pub _pad0: u32,
+    /// Padding.
+    pub _pad1: u32,
+}
+
+/// One realisation's progress between dispatches.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
+pub struct SimState {
+    /// State at the start of the step.
+    pub x: StateGpu,
+    /// Weighted sum of the RK4 stage derivatives so far.
+    pub k_sum: StateGpu,
+    /// The latest stage derivative.
+    pub k_prev: StateGpu,
+    /// Controller: filtered generator speed, speed-error integral, pitch, torque.
+    pub controller: [f32; 4],
+    /// Step about to be taken.
+    pub step: u32,
+    /// `SIM_PHASE_*` of shaders/common.wgsl.
+    pub phase: u32,
+    /// [`SIM_RUNNING`], [`SIM_DONE`] or [`SIM_DIVERGED`].
+    pub status: u32,
+    /// Output samples taken.
+    pub samples: u32,
+    /// Slot of the kept series, or [`SIM_NOT_KEPT`].
+    pub keep_slot: u32,
+    /// `SIM_CAUSE_*` of shaders/common.wgsl.
+    pub cause: u32,
+    /// The cause's number: state component, degrees, m, rpm or line.
+    pub cause_value: f32,
+    /// The step at whose start (or, for an absurd state, end) it failed.
+    pub fail_step: u32,
+}
+
+/// Still running.
+pub const SIM_RUNNING: u32 = 0;
+/// Finished every step.
+pub const SIM_DONE: u32 = 1;
+/// Stopped early.
+pub const SIM_DIVERGED: u32 = 2;
+/// No series kept.
+pub const SIM_NOT_KEPT: u32 = u32::MAX;
+
+/// One channel's running statistics (Welford), f32.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
+pub struct ChannelStats {
+    /// Smallest sample.
+    pub min: f32,
+    /// Largest sample.
+    pub max: f32,
+    /// Mean.
+    pub mean: f32,
+    /// Sum of squared deviations from the mean.
+    pub m2: f32,
+}
+
+/// One fatigue channel's turning-point buffer state.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
+pub struct TurningMeta {
+    /// Points stored.
+    pub count: u32,
+    /// 1 when a reversal found the buffer full.
+    pub overflowed: u32,
+    /// Samples the stored points describe.
+    pub samples: u32,
+    /// Padding.
+    pub _pad0: u32,
+}

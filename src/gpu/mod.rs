@@ -15,6 +15,7 @@ pub mod catenary;
 pub mod context;
 pub mod layout;
 pub mod morison;
+pub mod simulation;
 
 pub use context::{AdapterChoice, AdapterDescription, GpuContext, GpuError};
 
@@ -30,6 +31,14 @@ pub const MORISON_WGSL: &str = include_str!("../../shaders/morison.wgsl");
 pub const AIRFOIL_WGSL: &str = include_str!("../../shaders/airfoil.wgsl");
 /// `shaders/bem.wgsl`: the BEM model functions (needs [`AIRFOIL_WGSL`]).
 pub const BEM_WGSL: &str = include_str!("../../shaders/bem.wgsl");
+/// `shaders/rigid_body.wgsl`: mass matrix, weight, inertial terms, Euler rates.
+pub const RIGID_BODY_WGSL: &str = include_str!("../../shaders/rigid_body.wgsl");
+/// `shaders/structural.wgsl`: blade-root and tower-base loads.
+pub const STRUCTURAL_WGSL: &str = include_str!("../../shaders/structural.wgsl");
+/// `shaders/coupled.wgsl`: the coupled state derivative.
+pub const COUPLED_WGSL: &str = include_str!("../../shaders/coupled.wgsl");
+/// `shaders/rk4.wgsl`: the RK4 stages.
+pub const RK4_WGSL: &str = include_str!("../../shaders/rk4.wgsl");
 
 /// The entry points, `shaders/kernels/*.wgsl`: each declares its I/O (group 1) and `main`.
 pub mod kernels {
@@ -39,6 +48,8 @@ pub mod kernels {
     pub const MORISON: &str = include_str!("../../shaders/kernels/morison.wgsl");
     /// The standalone BEM kernel.
     pub const BEM: &str = include_str!("../../shaders/kernels/bem.wgsl");
+    /// The ensemble simulation kernel.
+    pub const SIMULATE: &str = include_str!("../../shaders/kernels/simulate.wgsl");
 }
 
 /// The complete source of a kernel: WGSL has no `#include`, so [`COMMON_WGSL`] and the model
@@ -66,4 +77,23 @@ pub fn morison_source() -> String {
 /// The standalone BEM kernel.
 pub fn bem_source() -> String {
     shader_source(&[AIRFOIL_WGSL, BEM_WGSL, kernels::BEM])
+}
+
+/// The ensemble simulation kernel: every model file and `kernels/simulate.wgsl`.
+pub fn simulation_source() -> String {
+    shader_source(&[
+        AIRFOIL_WGSL,
+        BEM_WGSL,
+        CATENARY_WGSL,
+        WAVES_WGSL,
+        MORISON_WGSL,
+        HYDROSTATICS_WGSL,
+        WIND_WGSL,
+        CONTROLLER_WGSL,
+        RIGID_BODY_WGSL,
+        STRUCTURAL_WGSL,
+        COUPLED_WGSL,
+        RK4_WGSL,
+        kernels::SIMULATE,
+    ])
 }

@@ -32,6 +32,18 @@ impl Default for Running {
 }
 
 impl Running {
+    /// A summary from its parts, as the GPU keeps them (`m2` the sum of squared deviations
+    /// from the mean).
+    pub fn from_parts(count: u64, min: f64, max: f64, mean: f64, m2: f64) -> Self {
+        Self {
+            count,
+            min,
+            max,
+            mean,
+            m2,
+        }
+    }
+
     /// Adds one sample.
     pub fn push(&mut self, x: f64) {
         self.count += 1;

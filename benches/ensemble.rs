@@ -1,0 +1,108 @@
+//! Ensemble throughput: realisation-seconds simulated per wall-clock second for N
+//! realisations of the OC3 turbulent/irregular load case (11.4 m/s, TI 0.14, Kaimal; JONSWAP
+//! Hs 6 m, Tp 10 s, 200 components; dt 0.05 s) on the CPU with one thread, the CPU with
+//! every thread, and the GPU (`FOWT_ADAPTER` picks it), in one run so that the ratios hold;
+//! and the device memory per realisation (goal ≤ 256 KiB, issue 4).
+//!
+//! `cargo bench --bench ensemble`; `FOWT_BENCH_N=64,256,1024` (default 64,256) sets the
+//! ensemble sizes, `FOWT_BENCH_SECONDS` (default 20) the simulated time of each realisation,
+//! `FOWT_BENCH_BACKENDS=cpu1,cpu,gpu` (default all three) what runs. Each case runs once: an
+//! ensemble is long enough to average out the machine's noise.
+
+use fowt::channels::channels;
+use fowt::ensemble::run_cpu;
+use fowt::gpu::GpuContext;
+use fowt::gpu::simulation::{GpuSettings, TURNING_CAPACITY, memory_per_realisation, run_gpu};
+use fowt::scenario::{self, Scenario};
+use std::path::Path;
+use std::time::Instant;
+
+fn env_list(name: &str, default: &str) -> Vec<String> {
+    std::env::var(name)
+        .unwrap_or_else(|_| default.into())
+        .split(',')
+        .map(|s| s.trim().to_string())
+        .filter(|s| !s.is_empty())
+        .collect()
+}
+
+fn load_case(seconds: f64) -> Scenario {
+    let sets = [
+        format!("simulation.duration={seconds}"),
+        "wind.ti=0.14".into(),
+        "wind.spectrum=kaimal".into(),
+        "waves.hs=6".into(),
+        "waves.tp=10".into(),
+        "simulation.dt=0.05".into(),
+    ];
+    scenario::load(Path::new("scenarios/oc3_hywind.toml"), &sets).expect("load case")
+}
+
+fn main() {
+    let seconds: f64 = std::env::var("FOWT_BENCH_SECONDS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(20.0);
+    let sizes: Vec<u64> = env_list("FOWT_BENCH_N", "64,256")
+        .iter()
+        .map(|s| s.parse().expect("FOWT_BENCH_N: integers"))
+        .collect();
+    let backends = env_list("FOWT_BENCH_BACKENDS", "cpu1,cpu,gpu");
+    let s = load_case(seconds);
+    let sea = s.sea(0);
+    let wind = s.wind_series(0);
+    let chans = channels(s.mooring.lines.len());
+    let bytes = memory_per_realisation(
+        chans.len(),
+        chans.iter().filter(|c| c.fatigue).count(),
+        s.mooring.lines.len(),
+        sea.components.len(),
+        wind.speeds.len(),
+        TURNING_CAPACITY,
+    );
+    println!(
+        "device memory per realisation: {bytes} bytes ({:.1} KiB) with {} wave components, a \
+         {}-sample wind record and {TURNING_CAPACITY} turning points per fatigue channel",
+        bytes as f64 / 1024.0,
+        sea.components.len(),
+        wind.speeds.len()
+    );
+    let ctx = backends
+        .iter()
+        .any(|b| b == "gpu")
+        .then(|| GpuContext::from_env().expect("GPU adapter"));
+    if let Some(ctx) = &ctx {
+        println!("adapter: {}", ctx.adapter);
+    }
+    println!("threads: {}", rayon::current_num_threads());
+    for &n in &sizes {
+        let indices: Vec<u64> = (0..n).collect();
+        for backend in &backends {
+            let started = Instant::now();
+            match backend.as_str() {
+                "cpu1" => {
+                    let pool = rayon::ThreadPoolBuilder::new()
+                        .num_threads(1)
+                        .build()
+                        .expect("pool");
+                    pool.install(|| std::hint::black_box(run_cpu(&s, &indices, &[])));
+                }
+                "cpu" => {
+                    std::hint::black_box(run_cpu(&s, &indices, &[]));
+                }
+                "gpu" => {
+                    let ctx = ctx.as_ref().expect("context");
+                    std::hint::black_box(
+                        run_gpu(ctx, &s, &indices, &[], &GpuSettings::default()).expect("GPU run"),
+                    );
+                }
+                other => panic!("FOWT_BENCH_BACKENDS: unknown backend {other}"),
+            }
+            let wall = started.elapsed().as_secs_f64();
+            println!(
+                "N = {n:6} {backend:>4}: {:10.1} realisation-s per wall s ({wall:.2} s wall)",
+                n as f64 * seconds / wall
+            );
+        }
+    }
+}

@@ -1,0 +1,145 @@
+// The coupled floating wind turbine, f32: the port of src/model/coupled.rs `derivative` (the
+// model paper §2.7, eq. 29-37; the module docs there have the state, the loads and the
+// rotor-speed DOF). Every load model is called as on the CPU and in the same order: rotor
+// (bem.wgsl), mooring (catenary.wgsl), Morison with waves (morison.wgsl, waves.wgsl),
+// hydrostatics (hydrostatics.wgsl), OC3's additional loads, gravity and the rigid-body terms
+// (rigid_body.wgsl). Differences from the CPU:
+// - the rotor is never locked (the GPU runs ensembles; free decays run on the CPU);
+// - the mooring's Newton starts cold at every evaluation (catenary.wgsl), the CPU's warm;
+// - time comes twice: `time` (step · τ + remainder, τ = dt/2) for the wave phases, `t` in f32
+//   seconds for the wind record (its error, ulp(t) times the wind's slope, is below 1e-4 m/s).
+// The simulation parameters are binding 12 of the model group (0).
+
+@group(0) @binding(12) var<uniform> sim: SimParams;
+
+// What the controller holds over a step: generator torque (N m) and collective pitch (rad).
+struct Commands {
+    torque: f32,
+    pitch: f32,
+}
+
+// One evaluation: the state derivative and what the output channels need of it.
+struct Derivative {
+    dx: StateGpu,
+    rotor: RotorLoads,
+    acceleration: vec3<f32>,
+    angular_acceleration: vec3<f32>,
+    rotor_acceleration: f32,
+    hub_speed: f32,
+    // SIM_CAUSE_NONE, SIM_CAUSE_MOORING (value: line) or SIM_CAUSE_SINGULAR.
+    cause: u32,
+    cause_value: f32,
+}
+
+fn pose_of(x: StateGpu) -> PoseInput {
+    return PoseInput(vec4<f32>(x.position.xyz, 0.0), vec4<f32>(x.angles.xyz, 0.0));
+}
+
+fn bem_input(x: StateGpu, cmd: Commands, hub_speed: f32) -> BemInput {
+    return BemInput(
+        pose_of(x),
+        x.velocity,
+        x.omega,
+        RotorStateGpu(x.azimuth, x.speed, cmd.pitch, 0u),
+        InflowGpu(hub_speed, sim.shear_exponent, bem.apex.z, 0u),
+    );
+}
+
+// OC3's F_i = -B_i q'_i - C_i q_i (`additional_loads`).
+fn additional_loads(q: array<f32, 6>, qdot: array<f32, 6>) -> Wrench {
+    var f: array<f32, 6>;
+    for (var i = 0u; i < 6u; i++) {
+        f[i] = -sim.damping[i / 4u][i % 4u] * qdot[i] - sim.stiffness[i / 4u][i % 4u] * q[i];
+    }
+    return Wrench(vec3<f32>(f[0], f[1], f[2]), vec3<f32>(f[3], f[4], f[5]));
+}
+
+// The first failing line of realisation r's latest mooring solve, or `mooring.lines`.
+fn failed_line(r: u32) -> u32 {
+    var failed = mooring.lines;
+    for (var i = mooring.lines; i > 0u; i--) {
+        if line_out[r * mooring.lines + i - 1u].status != LINE_OK {
+            failed = i - 1u;
+        }
+    }
+    return failed;
+}
+
+// The time derivative of realisation r's state x at time (time, t) under `cmd`.
+fn derivative(r: u32, time: Time, t: f32, x: StateGpu, cmd: Commands) -> Derivative {
+    var ev: Derivative;
+    let rot = rotation_matrix(x.angles.xyz);
+    let omega = x.omega.xyz;
+    ev.hub_speed = hub_speed(r, t);
+    let input = bem_input(x, cmd, ev.hub_speed);
+    ev.rotor = rotor_loads(input);
+    let moored = mooring_loads(r, input.pose);
+    let line = failed_line(r);
+    if line < mooring.lines {
+        ev.cause = SIM_CAUSE_MOORING;
+        ev.cause_value = f32(line);
+        return ev;
+    }
+    let hydro = morison_loads(
+        MorisonInput(input.pose, x.velocity, x.omega, time.step, time.remainder, 0u, 0u),
+        r,
+    );
+    let euler = euler_rates(x.angles.xyz, omega);
+    if !euler.ok {
+        ev.cause = SIM_CAUSE_SINGULAR;
+        return ev;
+    }
+    let q = array<f32, 6>(
+        x.position.x, x.position.y, x.position.z, x.angles.x, x.angles.y, x.angles.z,
+    );
+    let qdot = array<f32, 6>(
+        x.velocity.x, x.velocity.y, x.velocity.z, euler.rates.x, euler.rates.y, euler.rates.z,
+    );
+
+    ev.rotor_acceleration = (ev.rotor.out.torque - sim.gearbox_ratio * cmd.torque)
+        / sim.shaft_inertia;
+    let spin = sim.spin_inertia * (rot * shaft_axis());
+    var gyroscopic = vec3<f32>(0.0);
+    if sim.gyroscopic != 0u {
+        gyroscopic = cross(omega, spin * x.speed);
+    }
+    let buoyant = buoyancy(x.position.xyz, x.angles.xyz);
+    var loads = Wrench(ev.rotor.out.force.xyz, ev.rotor.out.moment.xyz);
+    loads = wrench_add(loads, Wrench(moored.force.xyz, moored.moment.xyz));
+    loads = wrench_add(loads, Wrench(hydro.force.xyz, hydro.moment.xyz));
+    loads = wrench_add(loads, Wrench(buoyant.force, buoyant.moment));
+    loads = wrench_add(loads, additional_loads(q, qdot));
+    loads = wrench_add(loads, weight(sim.structure, rot, sim.gravity));
+    let inertial = velocity_terms(sim.structure, rot, omega);
+    loads.force -= inertial.force;
+    loads.moment -= inertial.moment + gyroscopic + spin * ev.rotor_acceleration;
+    var mass = mass_matrix(sim.structure, rot);
+    var k = 0u;
+    for (var i = 0u; i < 6u; i++) {
+        for (var j = i; j < 6u; j++) {
+            mass[i][j] += hydro.added_mass[k];
+            if j != i {
+                mass[j][i] += hydro.added_mass[k];
+            }
+            k += 1u;
+        }
+    }
+    let acc = accelerations(mass, loads);
+    if !acc.ok {
+        ev.cause = SIM_CAUSE_SINGULAR;
+        return ev;
+    }
+    ev.acceleration = acc.linear;
+    ev.angular_acceleration = acc.angular;
+    ev.dx = StateGpu(
+        x.velocity,
+        vec4<f32>(euler.rates, 0.0),
+        vec4<f32>(acc.linear, 0.0),
+        vec4<f32>(acc.angular, 0.0),
+        x.speed,
+        ev.rotor_acceleration,
+        0u,
+        0u,
+    );
+    return ev;
+}

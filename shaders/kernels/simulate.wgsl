@@ -1,0 +1,285 @@
+// The ensemble simulation kernel: one invocation per realisation advances its coupled state
+// (coupled.wgsl's `derivative`, rk4.wgsl's stages, controller.wgsl once per step) and reduces
+// its outputs on the device, as src/cpu/mod.rs `run` and src/ensemble/mod.rs reduce them on the
+// CPU: every `output_every` steps the channels of `fowt run` (src/channels.rs, the values of
+// src/cpu/mod.rs `push_outputs`) update their running statistics (Welford), the fatigue
+// channels their bounded turning-point buffers (src/stats/rainflow.rs `TurningPoints`: the
+// same steps, overflow flagged), and kept realisations write the sample to `series`.
+//
+// Each loop iteration runs at most one derivative evaluation (an RK4 stage or an output
+// sample), so `sim.evaluations` bounds a dispatch's work and its loop trips (lavapipe stops a
+// shader's loops after 65 535 iterations without a word: the host sizes the budget and checks
+// every realisation's step count at the end). Realisations stay in lockstep: all of them are
+// at the same step and stage, so branches on the step are uniform; a realisation that
+// diverges stops where it is, with its cause, and the others go on.
+// Everything else is prepended by src/gpu/mod.rs.
+
+@group(0) @binding(13) var<storage, read> fatigue_channels: array<u32>;
+
+@group(1) @binding(0) var<storage, read_write> states: array<SimState>;
+@group(1) @binding(1) var<storage, read_write> stats: array<ChannelStats>;
+@group(1) @binding(2) var<storage, read_write> turning: array<f32>;
+@group(1) @binding(3) var<storage, read_write> turning_meta: array<TurningMeta>;
+@group(1) @binding(4) var<storage, read_write> series: array<f32>;
+
+// 30 fixed channels and a fairlead and an anchor tension per line, at most 9 lines.
+const MAX_CHANNELS: u32 = 48u;
+const RAD_TO_DEG: f32 = 57.2957795130823;
+const RAD_S_TO_RPM: f32 = 9.54929658551372;
+
+fn commands(s: SimState) -> Commands {
+    return Commands(s.controller.w, s.controller.z);
+}
+
+// Time of a point of step `step` that lies `half_steps` half steps from t = 0.
+fn time_at(half_steps: u32) -> Time {
+    return Time(half_steps, 0.0);
+}
+
+fn seconds(half_steps: u32) -> f32 {
+    return f32(half_steps) * 0.5 * sim.dt;
+}
+
+// The channel values of src/cpu/mod.rs `push_outputs` from the evaluation `ev` at (t, x).
+fn channel_values(r: u32, t: u32, x: StateGpu, cmd: Commands, ev: Derivative) -> array<f32, MAX_CHANNELS> {
+    var v: array<f32, MAX_CHANNELS>;
+    let rot = rotation_matrix(x.angles.xyz);
+    let to_body = transpose(rot);
+    let shaft = rot * shaft_axis();
+    let apex = rot * bem.apex.xyz;
+    let omega = x.omega.xyz;
+    let apex_acceleration = ev.acceleration + cross(ev.angular_acceleration, apex)
+        + cross(omega, cross(omega, apex));
+    let specific = vec3<f32>(0.0, 0.0, -sim.gravity) - apex_acceleration;
+    // ElastoDyn's LSShftFxa: aerodynamic force plus the rotor's weight less its inertial force.
+    let shaft_thrust = dot(shaft, ev.rotor.out.force.xyz + sim.rotor_mass * specific);
+    let relative_wind = vec3<f32>(ev.hub_speed, 0.0, 0.0) - (x.velocity.xyz + cross(omega, apex));
+    let generator_speed = sim.gearbox_ratio * x.speed;
+    let lss_torque = ev.rotor.out.torque - sim.rotor_inertia * ev.rotor_acceleration;
+    v[0] = seconds(t);
+    v[1] = kinematics(r, vec3<f32>(0.0), time_at(t)).pressure / sim.gravity;
+    for (var i = 0u; i < 3u; i++) {
+        v[2u + i] = x.position[i];
+        v[5u + i] = x.angles[i] * RAD_TO_DEG;
+    }
+    v[8] = x.speed * RAD_S_TO_RPM;
+    v[9] = generator_speed * RAD_S_TO_RPM;
+    v[10] = cmd.pitch * RAD_TO_DEG;
+    v[11] = cmd.torque / 1e3;
+    v[12] = sim.generator_efficiency * cmd.torque * generator_speed / 1e3;
+    v[13] = shaft_thrust / 1e3;
+    v[14] = ev.rotor.out.thrust / 1e3;
+    v[15] = lss_torque / 1e3;
+    v[16] = dot(relative_wind, shaft);
+    v[17] = lss_torque / 1e3;
+    let root = blade_root_moments(bem_input(x, cmd, ev.hub_speed), ev.rotor, to_body * specific);
+    v[18] = root.x / 1e3;
+    v[19] = root.y / 1e3;
+    let spin = sim.spin_inertia * shaft;
+    var momentum = vec3<f32>(0.0);
+    if sim.gyroscopic != 0u {
+        momentum = spin * x.speed;
+    }
+    let base = tower_base_loads(
+        Wrench(ev.rotor.out.force.xyz, ev.rotor.out.moment.xyz),
+        rot,
+        omega,
+        ev.acceleration,
+        ev.angular_acceleration,
+        momentum,
+        spin * ev.rotor_acceleration,
+    );
+    v[20] = base.force.x / 1e3;
+    v[21] = base.force.y / 1e3;
+    v[22] = base.moment.x / 1e3;
+    v[23] = base.moment.y / 1e3;
+    let body_velocity = to_body * x.velocity.xyz;
+    let body_acceleration = to_body * ev.acceleration;
+    for (var i = 0u; i < 3u; i++) {
+        v[24u + i] = body_velocity[i];
+        v[27u + i] = body_acceleration[i];
+    }
+    for (var i = 0u; i < sim.lines; i++) {
+        let line = line_out[r * sim.lines + i];
+        v[30u + i] = length(vec2<f32>(line.hf, line.vf)) / 1e3;
+        v[30u + sim.lines + i] = length(vec2<f32>(line.ha, line.va)) / 1e3;
+    }
+    return v;
+}
+
+// One sample into a turning-point buffer, the steps of `TurningPoints::push`: a plateau is
+// skipped, a sample going on in the last point's direction moves the last point, a reversal
+// appends (or, with the buffer full, sets the overflow flag and stops the buffer).
+fn push_turning(slot: u32, x: f32) {
+    var m = turning_meta[slot];
+    if m.overflowed != 0u {
+        return;
+    }
+    let base = slot * sim.turning_capacity;
+    var append = m.count < 2u;
+    if m.count > 0u {
+        let last = turning[base + m.count - 1u];
+        if x == last {
+            turning_meta[slot].samples = m.samples + 1u;
+            return;
+        }
+        if m.count >= 2u {
+            let before = turning[base + m.count - 2u];
+            append = sign(x - last) != sign(last - before);
+        }
+    }
+    if !append {
+        turning[base + m.count - 1u] = x;
+    } else if m.count == sim.turning_capacity {
+        m.overflowed = 1u;
+        turning_meta[slot] = m;
+        return;
+    } else {
+        turning[base + m.count] = x;
+        m.count += 1u;
+    }
+    m.samples += 1u;
+    turning_meta[slot] = m;
+}
+
+// One output sample: running statistics (Welford's update, `Running::push`), turning points,
+// and the kept series.
+fn record_sample(r: u32, s: ptr<function, SimState>, v: array<f32, MAX_CHANNELS>) {
+    let n = (*s).samples + 1u;
+    for (var c = 0u; c < sim.channels; c++) {
+        let i = r * sim.channels + c;
+        var st = stats[i];
+        if n == 1u {
+            st = ChannelStats(v[c], v[c], v[c], 0.0);
+        } else {
+            st.min = min(st.min, v[c]);
+            st.max = max(st.max, v[c]);
+            let delta = v[c] - st.mean;
+            st.mean += delta / f32(n);
+            st.m2 += delta * (v[c] - st.mean);
+        }
+        stats[i] = st;
+        if (*s).keep_slot != SIM_NOT_KEPT {
+            series[((*s).keep_slot * sim.samples + (*s).samples) * sim.channels + c] = v[c];
+        }
+    }
+    for (var f = 0u; f < sim.fatigue; f++) {
+        push_turning(r * sim.fatigue + f, v[fatigue_channels[f]]);
+    }
+    (*s).samples = n;
+}
+
+fn fail(s: ptr<function, SimState>, cause: u32, value: f32, step: u32) {
+    (*s).status = SIM_DIVERGED;
+    (*s).cause = cause;
+    (*s).cause_value = value;
+    (*s).fail_step = step;
+}
+
+// Why a new state is not physical any more (src/cpu/mod.rs `absurd`), SIM_CAUSE_NONE if it is.
+fn check_state(s: ptr<function, SimState>, x: StateGpu) {
+    let step = (*s).step + 1u;
+    let values = array<f32, 14>(
+        x.position.x, x.position.y, x.position.z, x.angles.x, x.angles.y, x.angles.z,
+        x.velocity.x, x.velocity.y, x.velocity.z, x.omega.x, x.omega.y, x.omega.z,
+        x.azimuth, x.speed,
+    );
+    for (var i = 0u; i < 14u; i++) {
+        // No isinf/isnan in WGSL, and implementations may fold them away: a finite f32 is
+        // at most 3.4e38, and a NaN fails every comparison.
+        if !(abs(values[i]) <= 3.4e38) {
+            fail(s, SIM_CAUSE_NOT_FINITE, f32(i), step);
+            return;
+        }
+    }
+    if abs(x.angles.x) > sim.max_tilt {
+        fail(s, SIM_CAUSE_ROLL, x.angles.x * RAD_TO_DEG, step);
+    } else if abs(x.angles.y) > sim.max_tilt {
+        fail(s, SIM_CAUSE_PITCH, x.angles.y * RAD_TO_DEG, step);
+    } else if abs(x.position.z) > sim.max_heave {
+        fail(s, SIM_CAUSE_HEAVE, x.position.z, step);
+    } else if abs(x.speed) > sim.max_rotor_speed {
+        fail(s, SIM_CAUSE_ROTOR_SPEED, x.speed * RAD_S_TO_RPM, step);
+    }
+}
+
+// Before step `step`: the output sample when one is due (true if it ran an evaluation), the
+// end of the run, or the controller call.
+fn before_step(r: u32, s: ptr<function, SimState>) -> bool {
+    let step = (*s).step;
+    var evaluated = false;
+    if step % sim.output_every == 0u {
+        let cmd = commands(*s);
+        let ev = derivative(r, time_at(2u * step), seconds(2u * step), (*s).x, cmd);
+        if ev.cause != SIM_CAUSE_NONE {
+            fail(s, ev.cause, ev.cause_value, step);
+            return true;
+        }
+        record_sample(r, s, channel_values(r, 2u * step, (*s).x, cmd, ev));
+        evaluated = true;
+    }
+    if step == sim.total_steps {
+        (*s).status = SIM_DONE;
+        return true;
+    }
+    if step > 0u {
+        let c = (*s).controller;
+        let next = controller_step(
+            ControllerStateGpu(c.x, c.y, c.z, c.w),
+            sim.gearbox_ratio * (*s).x.speed,
+            sim.dt,
+        );
+        (*s).controller = vec4<f32>(next.filtered_speed, next.speed_error_integral, next.pitch, next.torque);
+    }
+    (*s).phase = SIM_PHASE_K1;
+    (*s).k_sum = StateGpu();
+    return evaluated;
+}
+
+// One RK4 stage; the fourth ends the step.
+fn rk4_stage(r: u32, s: ptr<function, SimState>) {
+    let stage = (*s).phase;
+    let half_steps = stage_half_steps((*s).step, stage);
+    let x = stage_state((*s).x, (*s).k_prev, stage, sim.dt);
+    let ev = derivative(r, time_at(half_steps), seconds(half_steps), x, commands(*s));
+    if ev.cause != SIM_CAUSE_NONE {
+        fail(s, ev.cause, ev.cause_value, (*s).step);
+        return;
+    }
+    (*s).k_prev = ev.dx;
+    (*s).k_sum = state_axpy((*s).k_sum, stage_weight(stage), ev.dx);
+    if stage < 4u {
+        (*s).phase = stage + 1u;
+        return;
+    }
+    var next = rk4_finish((*s).x, (*s).k_sum, sim.dt);
+    // The azimuth only enters through sin and cos: wrapped, it keeps its f32 digits.
+    next.azimuth -= TWO_PI * floor(next.azimuth / TWO_PI);
+    check_state(s, next);
+    if (*s).status == SIM_RUNNING {
+        (*s).x = next;
+        (*s).step += 1u;
+        (*s).phase = SIM_PHASE_SAMPLE;
+    }
+}
+
+@compute @workgroup_size(64)
+fn main(@builtin(global_invocation_id) id: vec3<u32>) {
+    let r = id.x;
+    if r >= sim.realisations {
+        return;
+    }
+    var s = states[r];
+    for (var e = 0u; e < sim.evaluations; e++) {
+        if s.status != SIM_RUNNING {
+            break;
+        }
+        if s.phase == SIM_PHASE_SAMPLE && before_step(r, &s) {
+            continue;
+        }
+        if s.status == SIM_RUNNING {
+            rk4_stage(r, &s);
+        }
+    }
+    states[r] = s;
+}

@@ -1,0 +1,563 @@
+//! The ensemble simulation on the GPU: `shaders/kernels/simulate.wgsl`, one invocation per
+//! realisation, the f32 port of [`crate::cpu::run`] with the outputs reduced on the device
+//! as [`crate::ensemble::run_cpu`] reduces them on the host (running statistics per channel,
+//! turning points of the fatigue channels, the full series only for kept realisations).
+//!
+//! A batch shares the model of its scenario (rotor, spar, Morison strips, mooring, mass
+//! properties, controller): those go to the model group once. What differs between
+//! realisations — the sea, the wind record, the initial state — is the environment group and
+//! the state buffer. The realisations are those of [`crate::ensemble::study`]: each one's
+//! inputs and random streams derive from (seed, index) alone, so the GPU runs the same
+//! realisations as the CPU.
+//!
+//! # Dispatches and the loop budget
+//! Every loop iteration of the kernel runs at most one derivative evaluation; a dispatch runs
+//! [`SimParams::evaluations`] of them and the host dispatches until every realisation is done.
+//! lavapipe stops a shader's loops after 65 535 iterations in all (nested loops share the
+//! count) without an error, so on a software adapter the budget is sized from the loop trips
+//! of one evaluation ([`trips_per_evaluation`]); a hardware GPU takes
+//! [`HARDWARE_STEPS_PER_DISPATCH`] steps per dispatch. Either way the device's own step
+//! counter must reach the end: a realisation still running after the last dispatch is an
+//! error ([`GpuError::Truncated`]), never a short result.
+//!
+//! # Memory per realisation
+//! [`memory_per_realisation`] counts the device bytes a realisation needs: state, statistics,
+//! turning points, mooring scratch, its sea's components and wind record (its series too when
+//! kept).
+
+use crate::channels::channels;
+use crate::cpu::{Absurd, Record, Status};
+use crate::ensemble::study::{self, Sampled};
+use crate::ensemble::{Realisation, del_reference_cycles};
+use crate::gpu::bem::RotorData;
+use crate::gpu::buffers::{
+    compute_pipeline, entry, output_buffer, read_back, staging_for, storage, uniform,
+};
+use crate::gpu::catenary::gpu_lines;
+use crate::gpu::context::{GpuContext, GpuError};
+use crate::gpu::controller::ControllerGpu;
+use crate::gpu::hydrostatics::HydrostaticsData;
+use crate::gpu::layout::{
+    ChannelStats, LineOutput, MassGpu, MorisonParams, Params, SIM_DIVERGED, SIM_DONE,
+    SIM_NOT_KEPT, SimParams, SimState, StateGpu, TurningMeta,
+};
+use crate::gpu::morison::{SeaData, morison_loop_trips, strips};
+use crate::gpu::simulation_source;
+use crate::gpu::wind::WindData;
+use crate::model::bem::BRENT_ITERATIONS;
+use crate::model::catenary::{MAX_HALVINGS, MAX_ITERATIONS};
+use crate::model::controller::ControllerState;
+use crate::model::coupled::{self, System};
+use crate::model::rigid_body::MassProperties;
+use crate::scenario::Scenario;
+use crate::stats::fatigue::{WOHLER_EXPONENTS, del};
+use crate::stats::rainflow::rainflow;
+use crate::stats::running::Running;
+
+/// Invocations per workgroup, `@workgroup_size` of `shaders/kernels/simulate.wgsl`.
+const WORKGROUP_SIZE: u32 = 64;
+/// lavapipe's silent cut-off of a shader's loop iterations, with a margin.
+const MAX_LOOP_ITERATIONS: u64 = 65_000;
+/// Steps per dispatch on a hardware GPU: long enough that launches are few, short enough that
+/// a dispatch stays well below a second.
+pub const HARDWARE_STEPS_PER_DISPATCH: u64 = 100;
+/// Dispatches per queue submission.
+const DISPATCHES_PER_SUBMIT: u64 = 64;
+/// Channels the kernel can hold (`MAX_CHANNELS` of the kernel): 30 fixed and two per line.
+const MAX_CHANNELS: usize = 48;
+/// Default bound on the turning points kept per fatigue channel and realisation.
+pub const TURNING_CAPACITY: usize = 4096;
+
+/// How to run a batch on the GPU.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GpuSettings {
+    /// Turning points kept per fatigue channel (a realisation that needs more has its DELs
+    /// of that channel reported as NaN).
+    pub turning_capacity: usize,
+    /// Derivative evaluations per dispatch; `None` sizes it for the adapter.
+    pub evaluations_per_dispatch: Option<u32>,
+}
+
+impl Default for GpuSettings {
+    fn default() -> Self {
+        Self {
+            turning_capacity: TURNING_CAPACITY,
+            evaluations_per_dispatch: None,
+        }
+    }
+}
+
+/// Loop trips of one derivative evaluation and its bookkeeping, an upper bound: the BEM's
+/// blades × elements × (Brent budget + bracketing and polar steps), the Morison strips ×
+/// components, the catenary's lines × Newton × line-search budget, the hydrostatics, the
+/// elevation, statistics and turning points of one sample, and a margin for the rigid body.
+pub fn trips_per_evaluation(s: &Scenario, components: usize, hydrostatics: u64) -> u64 {
+    let bem = (s.rotor.num_blades * s.rotor.elements.len()) as u64 * (BRENT_ITERATIONS as u64 + 100);
+    let morison = morison_loop_trips(System::new(s).morison.strips.len(), components);
+    let catenary = (s.mooring.lines.len() * MAX_ITERATIONS * (MAX_HALVINGS + 1)) as u64;
+    let sample = components as u64 + 2 * MAX_CHANNELS as u64;
+    bem + morison + catenary + hydrostatics + sample + 500
+}
+
+/// Device bytes one realisation needs (its series not counted), for `components` wave
+/// components, a wind record of `wind_samples` and `fatigue` channels.
+pub fn memory_per_realisation(
+    channels: usize,
+    fatigue: usize,
+    lines: usize,
+    components: usize,
+    wind_samples: usize,
+    turning_capacity: usize,
+) -> usize {
+    size_of::<SimState>()
+        + channels * size_of::<ChannelStats>()
+        + fatigue * (turning_capacity * size_of::<f32>() + size_of::<TurningMeta>())
+        + lines * size_of::<LineOutput>()
+        + components * size_of::<crate::gpu::layout::WaveComponentGpu>()
+        + size_of::<crate::gpu::layout::SeaGpu>()
+        + WindData::bytes_per_realisation(wind_samples)
+}
+
+impl MassGpu {
+    /// `m`, f32.
+    pub fn new(m: &MassProperties) -> Self {
+        let column = |j: usize| {
+            [
+                m.inertia[(0, j)] as f32,
+                m.inertia[(1, j)] as f32,
+                m.inertia[(2, j)] as f32,
+                0.0,
+            ]
+        };
+        Self {
+            mass: m.mass as f32,
+            cg: [m.cg.x as f32, m.cg.y as f32, m.cg.z as f32, 0.0],
+            inertia: [column(0), column(1), column(2)],
+            ..Default::default()
+        }
+    }
+}
+
+impl StateGpu {
+    /// `x`, f32.
+    pub fn new(x: &coupled::State) -> Self {
+        let v = |i: usize| [x[i] as f32, x[i + 1] as f32, x[i + 2] as f32, 0.0];
+        Self {
+            position: v(0),
+            angles: v(coupled::ANGLES),
+            velocity: v(coupled::VELOCITY),
+            omega: v(coupled::OMEGA),
+            azimuth: x[coupled::AZIMUTH] as f32,
+            speed: x[coupled::ROTOR_SPEED] as f32,
+            ..Default::default()
+        }
+    }
+
+    /// The 14 states, f64.
+    pub fn state(&self) -> coupled::State {
+        let mut x = [0.0; coupled::STATE_LEN];
+        for i in 0..3 {
+            x[i] = self.position[i] as f64;
+            x[coupled::ANGLES + i] = self.angles[i] as f64;
+            x[coupled::VELOCITY + i] = self.velocity[i] as f64;
+            x[coupled::OMEGA + i] = self.omega[i] as f64;
+        }
+        x[coupled::AZIMUTH] = self.azimuth as f64;
+        x[coupled::ROTOR_SPEED] = self.speed as f64;
+        x
+    }
+}
+
+/// The simulation parameters of `s` for a batch of `realisations`.
+fn sim_params(s: &Scenario, sys: &System, realisations: usize) -> SimParams {
+    let dt = s.simulation.dt;
+    let total_steps = (s.simulation.duration / dt).round() as u32;
+    let output_every = ((s.simulation.output_dt / dt).round() as u32).max(1);
+    let d = &sys.drivetrain;
+    let diagonal = |v: &[f64; 6]| {
+        [
+            [v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32],
+            [v[4] as f32, v[5] as f32, 0.0, 0.0],
+        ]
+    };
+    let chans = channels(sys.mooring.lines.len());
+    SimParams {
+        realisations: realisations as u32,
+        total_steps,
+        output_every,
+        channels: chans.len() as u32,
+        fatigue: chans.iter().filter(|c| c.fatigue).count() as u32,
+        samples: total_steps / output_every + 1,
+        dt: dt as f32,
+        gravity: sys.environment.gravity as f32,
+        gyroscopic: sys.gyroscopic as u32,
+        lines: sys.mooring.lines.len() as u32,
+        max_tilt: crate::cpu::MAX_TILT_DEG.to_radians() as f32,
+        max_heave: (-sys.spar.z[0]) as f32,
+        max_rotor_speed: (crate::cpu::MAX_ROTOR_RPM * std::f64::consts::PI / 30.0) as f32,
+        shear_exponent: sys.shear_exponent as f32,
+        gearbox_ratio: d.gearbox_ratio as f32,
+        shaft_inertia: d.shaft_inertia() as f32,
+        spin_inertia: d.spin_inertia() as f32,
+        rotor_inertia: d.rotor_inertia as f32,
+        generator_efficiency: d.generator_efficiency as f32,
+        rotor_mass: d.rotor_mass as f32,
+        tower_base_z: sys.topside.tower_base_z as f32,
+        blade_first_moment: sys.topside.blade.first_moment as f32,
+        blade_second_moment: sys.topside.blade.second_moment as f32,
+        structure: MassGpu::new(&sys.structure),
+        topside: MassGpu::new(&sys.topside.mass),
+        damping: diagonal(&sys.additional_loads.damping),
+        stiffness: diagonal(&sys.additional_loads.stiffness),
+        ..Default::default()
+    }
+}
+
+/// One realisation's start: its sampled inputs and scenario, state and controller.
+struct Start {
+    index: u64,
+    inputs: Sampled,
+    scenario: Scenario,
+    state: SimState,
+}
+
+fn start(base: &Scenario, index: u64, keep_slot: Option<usize>) -> Start {
+    let inputs = study::sample(base, index);
+    let scenario = study::realisation_scenario(base, &inputs);
+    let x = System::initial_state(&scenario);
+    let n = scenario.drivetrain.gearbox_ratio;
+    let c = ControllerState::initial(
+        &scenario.controller,
+        n * x[coupled::ROTOR_SPEED],
+        scenario.initial.pitch,
+    );
+    let state = SimState {
+        x: StateGpu::new(&x),
+        controller: [
+            c.filtered_speed as f32,
+            c.speed_error_integral as f32,
+            c.pitch as f32,
+            c.torque as f32,
+        ],
+        keep_slot: keep_slot.map_or(SIM_NOT_KEPT, |k| k as u32),
+        ..Default::default()
+    };
+    Start {
+        index,
+        inputs,
+        scenario,
+        state,
+    }
+}
+
+/// What the device hands back for a batch.
+struct Readback {
+    states: Vec<SimState>,
+    stats: Vec<ChannelStats>,
+    turning: Vec<f32>,
+    meta: Vec<TurningMeta>,
+    series: Vec<f32>,
+}
+
+/// Runs realisations `indices` of `scenario` on the GPU; keeps the full series of those in
+/// `keep`. Results come back in the order of `indices`, as [`crate::ensemble::run_cpu`]'s.
+pub fn run_gpu(
+    ctx: &GpuContext,
+    scenario: &Scenario,
+    indices: &[u64],
+    keep: &[u64],
+    settings: &GpuSettings,
+) -> Result<Vec<Realisation>, GpuError> {
+    if indices.is_empty() {
+        return Ok(Vec::new());
+    }
+    let sys = System::new(scenario);
+    let lines = sys.mooring.lines.len();
+    if 30 + 2 * lines > MAX_CHANNELS {
+        return Err(GpuError::BatchTooLarge {
+            what: "mooring lines",
+            value: lines as u64,
+            limit: ((MAX_CHANNELS - 30) / 2) as u64,
+        });
+    }
+    let mut kept = 0;
+    let starts: Vec<Start> = indices
+        .iter()
+        .map(|&i| {
+            let slot = keep.contains(&i).then(|| {
+                kept += 1;
+                kept - 1
+            });
+            start(scenario, i, slot)
+        })
+        .collect();
+    let mut params = sim_params(scenario, &sys, starts.len());
+    params.turning_capacity = settings.turning_capacity.max(2) as u32;
+    let seas: Vec<_> = starts
+        .iter()
+        .map(|s| s.scenario.sea(s.index))
+        .collect();
+    let winds: Vec<_> = starts
+        .iter()
+        .map(|s| s.scenario.wind_series(s.index))
+        .collect();
+    let tau = 0.5 * scenario.simulation.dt;
+    let sea_data = SeaData::new(ctx, &seas, tau)?;
+    let hydrostatics = HydrostaticsData::new(ctx, &sys.spar, &sys.environment);
+    let trips = trips_per_evaluation(scenario, sea_data.most_components, hydrostatics.loop_trips());
+    params.evaluations = match settings.evaluations_per_dispatch {
+        Some(e) => e.max(1),
+        None if ctx.adapter.is_software() => {
+            if trips > MAX_LOOP_ITERATIONS {
+                return Err(GpuError::BatchTooLarge {
+                    what: "loop iterations of one evaluation (lavapipe stops loops at 65 535)",
+                    value: trips,
+                    limit: MAX_LOOP_ITERATIONS,
+                });
+            }
+            (MAX_LOOP_ITERATIONS / trips) as u32
+        }
+        None => (HARDWARE_STEPS_PER_DISPATCH * (4 + 1)) as u32,
+    };
+    let readback = dispatch(ctx, scenario, &sys, &params, &starts, &sea_data, &hydrostatics, &winds, kept)?;
+    Ok(collect(scenario, &params, starts, &readback))
+}
+
+/// Uploads, dispatches until the end and reads back.
+#[allow(clippy::too_many_arguments)]
+fn dispatch(
+    ctx: &GpuContext,
+    scenario: &Scenario,
+    sys: &System,
+    params: &SimParams,
+    starts: &[Start],
+    sea_data: &SeaData,
+    hydrostatics: &HydrostaticsData,
+    winds: &[crate::model::wind::WindSeries],
+    kept: usize,
+) -> Result<Readback, GpuError> {
+    let device = &ctx.device;
+    let n = starts.len();
+    let pipeline = compute_pipeline(ctx, "simulate", &simulation_source());
+    let rotor = RotorData::new(ctx, &sys.rotor, sys.environment.air_density)
+        .map_err(|e| GpuError::Model(e.to_string()))?;
+    let bem_params = uniform(device, "bem params", &rotor.params);
+    let morison_params = uniform(
+        device,
+        "morison params",
+        &MorisonParams::new(&sys.morison, &sys.environment, n),
+    );
+    let strips = strips(ctx, &sys.morison);
+    let mooring_params = uniform(device, "mooring params", &Params::new(sys.mooring.lines.len(), n));
+    let lines = storage(device, "mooring lines", &gpu_lines(&sys.mooring)?);
+    let controller = uniform(device, "controller", &ControllerGpu::new(&scenario.controller));
+    let sim = uniform(device, "sim params", params);
+    let fatigue: Vec<u32> = channels(sys.mooring.lines.len())
+        .iter()
+        .enumerate()
+        .filter(|(_, c)| c.fatigue)
+        .map(|(i, _)| i as u32)
+        .collect();
+    let fatigue_buf = storage(device, "fatigue channels", &fatigue);
+    let wind = WindData::new(ctx, winds)?;
+
+    let states: Vec<SimState> = starts.iter().map(|s| s.state).collect();
+    let states_buf = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("states"),
+        size: size_of_val(states.as_slice()) as u64,
+        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    ctx.queue.write_buffer(&states_buf, 0, bytemuck::cast_slice(&states));
+    let channels = params.channels as usize;
+    let fatigue_count = params.fatigue as usize;
+    let capacity = params.turning_capacity as usize;
+    let stats = output_buffer::<ChannelStats>(device, "stats", n * channels);
+    let turning = output_buffer::<f32>(device, "turning points", (n * fatigue_count * capacity).max(1));
+    let meta = output_buffer::<TurningMeta>(device, "turning meta", (n * fatigue_count).max(1));
+    let series = output_buffer::<f32>(
+        device,
+        "series",
+        (kept * params.samples as usize * channels).max(1),
+    );
+    let line_out = output_buffer::<LineOutput>(device, "line out", n * sys.mooring.lines.len());
+    let mut model_entries = rotor.entries(&bem_params).to_vec();
+    model_entries.extend([
+        entry(5, &morison_params),
+        entry(6, &strips),
+        entry(7, &mooring_params),
+        entry(8, &lines),
+        entry(11, &controller),
+        entry(12, &sim),
+        entry(13, &fatigue_buf),
+    ]);
+    model_entries.extend(hydrostatics.entries());
+    let mut environment_entries = sea_data.entries().to_vec();
+    environment_entries.extend(wind.entries());
+    let group = |g: u32, label: &str, entries: &[wgpu::BindGroupEntry]| {
+        device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some(label),
+            layout: &pipeline.get_bind_group_layout(g),
+            entries,
+        })
+    };
+    let model = group(0, "simulate model", &model_entries);
+    let io = group(
+        1,
+        "simulate io",
+        &[
+            entry(0, &states_buf),
+            entry(1, &stats),
+            entry(2, &turning),
+            entry(3, &meta),
+            entry(4, &series),
+            entry(8, &line_out),
+        ],
+    );
+    let environment = group(2, "simulate environment", &environment_entries);
+    let workgroups = n.div_ceil(WORKGROUP_SIZE as usize) as u32;
+    let every = params.output_every as u64;
+    let total = params.total_steps as u64;
+    let iterations = 4 * total + total / every + 2;
+    let dispatches = iterations.div_ceil(params.evaluations as u64);
+    let mut done = 0;
+    while done < dispatches {
+        let chunk = DISPATCHES_PER_SUBMIT.min(dispatches - done);
+        let mut encoder = device.create_command_encoder(&Default::default());
+        {
+            let mut pass = encoder.begin_compute_pass(&Default::default());
+            pass.set_pipeline(&pipeline);
+            pass.set_bind_group(0, &model, &[]);
+            pass.set_bind_group(1, &io, &[]);
+            pass.set_bind_group(2, &environment, &[]);
+            for _ in 0..chunk {
+                pass.dispatch_workgroups(workgroups, 1, 1);
+            }
+        }
+        ctx.queue.submit([encoder.finish()]);
+        done += chunk;
+    }
+    let mut encoder = device.create_command_encoder(&Default::default());
+    let staged = [&states_buf, &stats, &turning, &meta, &series].map(|b| staging_for(device, &mut encoder, b));
+    ctx.queue.submit([encoder.finish()]);
+    let readback = Readback {
+        states: read_back(ctx, &staged[0])?,
+        stats: read_back(ctx, &staged[1])?,
+        turning: read_back(ctx, &staged[2])?,
+        meta: read_back(ctx, &staged[3])?,
+        series: read_back(ctx, &staged[4])?,
+    };
+    if let Some((i, s)) = readback
+        .states
+        .iter()
+        .enumerate()
+        .find(|(_, s)| s.status != SIM_DONE && s.status != SIM_DIVERGED)
+    {
+        return Err(GpuError::Truncated {
+            realisation: starts[i].index,
+            step: s.step as u64,
+            steps: total,
+        });
+    }
+    Ok(readback)
+}
+
+/// The divergence message of a realisation the device stopped, worded as the CPU words it.
+fn cause(s: &SimState, draft: f64) -> String {
+    let value = s.cause_value as f64;
+    match s.cause {
+        1 => Absurd::NotFinite(value as usize).to_string(),
+        2 | 3 => Absurd::Tilt {
+            dof: if s.cause == 2 { "roll" } else { "pitch" },
+            degrees: value,
+        }
+        .to_string(),
+        4 => Absurd::Heave {
+            metres: value,
+            draft,
+        }
+        .to_string(),
+        5 => Absurd::RotorSpeed { rpm: value }.to_string(),
+        6 => format!("mooring: line {} could not be solved", value as usize + 1),
+        _ => coupled::Failure::Singular.to_string(),
+    }
+}
+
+/// The rows of a finished batch.
+fn collect(
+    scenario: &Scenario,
+    params: &SimParams,
+    starts: Vec<Start>,
+    rb: &Readback,
+) -> Vec<Realisation> {
+    let chans = channels(scenario.mooring.lines.len());
+    let channels = chans.len();
+    let fatigue = params.fatigue as usize;
+    let capacity = params.turning_capacity as usize;
+    let samples = params.samples as usize;
+    let draft = -scenario.spar.z[0];
+    let n_eq = del_reference_cycles(scenario.simulation.duration);
+    starts
+        .into_iter()
+        .enumerate()
+        .map(|(r, start)| {
+            let s = &rb.states[r];
+            let status = if s.status == SIM_DIVERGED {
+                Status::Diverged {
+                    time: s.fail_step as f64 * scenario.simulation.dt,
+                    cause: cause(s, draft),
+                }
+            } else {
+                Status::Ok
+            };
+            let count = s.samples as u64;
+            let stats = rb.stats[r * channels..(r + 1) * channels]
+                .iter()
+                .map(|c| {
+                    if count == 0 {
+                        Running::default()
+                    } else {
+                        Running::from_parts(count, c.min as f64, c.max as f64, c.mean as f64, c.m2 as f64)
+                    }
+                })
+                .collect();
+            let dels = (0..fatigue)
+                .map(|f| {
+                    let slot = r * fatigue + f;
+                    let m = rb.meta[slot];
+                    if m.overflowed != 0 {
+                        return [f64::NAN; 4];
+                    }
+                    let points: Vec<f64> = rb.turning[slot * capacity..slot * capacity + m.count as usize]
+                        .iter()
+                        .map(|&x| x as f64)
+                        .collect();
+                    let cycles = rainflow(&points);
+                    WOHLER_EXPONENTS.map(|m| del(&cycles, m, n_eq))
+                })
+                .collect();
+            let series = (s.keep_slot != SIM_NOT_KEPT).then(|| {
+                let base = s.keep_slot as usize * samples * channels;
+                let taken = s.samples as usize;
+                Record {
+                    channels: chans.clone(),
+                    columns: (0..channels)
+                        .map(|c| {
+                            (0..taken)
+                                .map(|k| rb.series[base + k * channels + c] as f64)
+                                .collect()
+                        })
+                        .collect(),
+                }
+            });
+            Realisation {
+                index: start.index,
+                inputs: start.inputs,
+                status,
+                stats,
+                dels,
+                series,
+            }
+        })
+        .collect()
+}

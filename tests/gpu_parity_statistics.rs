@@ -1,0 +1,60 @@
+//! Parity of the GPU ensemble's device-reduced statistics with the CPU reference, issue 4's
+//! item 3: 256 realisations × 600 s of the OC3 load case in turbulent wind and a sea of
+//! random waves; per realisation, the mean and standard deviation of PtfmSurge, PtfmPitch,
+//! RotThrust and FAIRTEN1 within 1 % between the backends (the trajectories drift apart in
+//! the long run, their statistics do not). The scenario seed is drawn afresh and printed.
+//!
+//! Cost: at dt = 0.05 s and 20 wave components the CPU runs ≈ 300× real time per core, so the
+//! 256 × 600 s take ≈ 4 min of CPU on CI's two cores (and about as long on lavapipe).
+//! Fails under `CI=true` without an adapter (tests/common); `FOWT_PARITY_SEED` repeats a run.
+
+mod common;
+
+use common::{RuntimeDir, context, seed};
+use fowt::channels::channels;
+use fowt::cpu::Status;
+use fowt::ensemble::run_cpu;
+use fowt::gpu::simulation::{GpuSettings, run_gpu};
+use fowt::scenario;
+use std::path::Path;
+
+const REALISATIONS: u64 = 256;
+
+#[test]
+fn per_realisation_statistics_match_the_cpu_within_one_percent() {
+    let _runtime = RuntimeDir::set("gpu_parity_statistics");
+    let Some(ctx) = context() else { return };
+    let seed = seed();
+    println!("seed {seed} (FOWT_PARITY_SEED={seed} repeats this run)");
+    let sets = [
+        format!("seed={seed}"),
+        "wind.ti=0.14".into(),
+        "waves.hs=4".into(),
+        "waves.tp=10".into(),
+        "waves.components=20".into(),
+    ];
+    let s = scenario::load(Path::new("scenarios/oc3_hywind.toml"), &sets).expect("load case");
+    let indices: Vec<u64> = (0..REALISATIONS).collect();
+    let started = std::time::Instant::now();
+    let gpu = run_gpu(&ctx, &s, &indices, &[], &GpuSettings::default()).expect("GPU run");
+    println!("GPU {:.1} s", started.elapsed().as_secs_f64());
+    let started = std::time::Instant::now();
+    let cpu = run_cpu(&s, &indices, &[]);
+    println!("CPU {:.1} s", started.elapsed().as_secs_f64());
+    let chans = channels(s.mooring.lines.len());
+    for name in ["PtfmSurge", "PtfmPitch", "RotThrust", "FAIRTEN1"] {
+        let c = chans.iter().position(|ch| ch.name == name).expect("channel");
+        let (mut mean_error, mut std_error): (f64, f64) = (0.0, 0.0);
+        for (g, r) in gpu.iter().zip(&cpu) {
+            assert_eq!(r.status, Status::Ok, "CPU realisation {}", r.index);
+            assert_eq!(g.status, Status::Ok, "GPU realisation {}", g.index);
+            let (a, b) = (&g.stats[c], &r.stats[c]);
+            assert_eq!(a.count, b.count, "{name}: samples");
+            mean_error = mean_error.max((a.mean - b.mean).abs() / b.mean.abs());
+            std_error = std_error.max((a.std() - b.std()).abs() / b.std());
+        }
+        println!("{name}: max relative error of the mean {mean_error:.2e}, of the std {std_error:.2e}");
+        assert!(mean_error <= 0.01, "{name} mean: {mean_error:e}");
+        assert!(std_error <= 0.01, "{name} std: {std_error:e}");
+    }
+}

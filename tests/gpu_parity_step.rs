@@ -1,0 +1,124 @@
+//! Parity of the GPU ensemble simulation (shaders/kernels/simulate.wgsl, f32) with the CPU
+//! reference (`fowt::cpu::run`, f64), issue 4's items 2: one RK4 step, and 60 s trajectories
+//! of 64 realisations of the OC3 load case in turbulent wind and an irregular sea, each with
+//! its own random streams (the scenario seed is drawn afresh each run and printed).
+//!
+//! Fails under `CI=true` without an adapter (tests/common); `FOWT_PARITY_SEED` repeats a run.
+
+mod common;
+
+use common::{RuntimeDir, context, seed};
+use fowt::channels::PLATFORM_DOFS;
+use fowt::cpu::{Record, Status};
+use fowt::ensemble::{Realisation, run_cpu};
+use fowt::gpu::GpuContext;
+use fowt::gpu::simulation::{GpuSettings, run_gpu};
+use fowt::scenario::{self, Scenario};
+use std::path::Path;
+
+/// Realisations per run.
+const REALISATIONS: u64 = 64;
+
+/// The OC3 turbine at rated wind with IEC class B turbulence in a JONSWAP sea (Hs 4 m,
+/// Tp 10 s, 50 components), with `duration` and the scenario seed `seed`.
+fn load_case(duration: f64, output_dt: f64, seed: u64) -> Scenario {
+    let sets = [
+        format!("simulation.duration={duration}"),
+        format!("simulation.output_dt={output_dt}"),
+        format!("seed={seed}"),
+        "wind.ti=0.14".into(),
+        "waves.hs=4".into(),
+        "waves.tp=10".into(),
+        "waves.components=50".into(),
+    ];
+    scenario::load(Path::new("scenarios/oc3_hywind.toml"), &sets).expect("load case")
+}
+
+/// Both runners on realisations 0..REALISATIONS, every series kept.
+fn both(ctx: &GpuContext, s: &Scenario) -> (Vec<Realisation>, Vec<Realisation>) {
+    let indices: Vec<u64> = (0..REALISATIONS).collect();
+    let gpu = run_gpu(ctx, s, &indices, &indices, &GpuSettings::default()).expect("GPU run");
+    let cpu = run_cpu(s, &indices, &indices);
+    for (g, c) in gpu.iter().zip(&cpu) {
+        assert_eq!(c.status, Status::Ok, "CPU realisation {}", c.index);
+        assert_eq!(g.status, Status::Ok, "GPU realisation {}", g.index);
+    }
+    (gpu, cpu)
+}
+
+fn series<'a>(r: &'a Realisation, channel: &str) -> &'a [f64] {
+    let record: &Record = r.series.as_ref().expect("kept");
+    record.column(channel).expect("channel")
+}
+
+/// One step of dt = 0.05 s from the scenario's initial state (at rest, rotor at its initial
+/// speed): the change of each platform DOF and velocity and of the rotor speed over the step.
+///
+/// Bound: 1e-3 of the largest CPU change of that channel over the realisations, plus the
+/// f32 rounding of the value itself (4 ulp of the largest |value|): the step's change is
+/// the RK4 combination of four derivative evaluations whose load models agree with the CPU
+/// to ≤ 3e-5 (tests/gpu_parity_*.rs), so 1e-3 leaves a factor of 30 for the coupling.
+fn one_step(ctx: &GpuContext, seed: u64) {
+    let s = load_case(0.05, 0.05, seed);
+    let (gpu, cpu) = both(ctx, &s);
+    let channels = PLATFORM_DOFS
+        .iter()
+        .chain(&["PtfmTVxt", "PtfmTVyt", "PtfmTVzt", "RotSpeed"]);
+    for channel in channels {
+        let change = |r: &Realisation| {
+            let x = series(r, channel);
+            assert_eq!(x.len(), 2, "{channel}: two samples, t = 0 and dt");
+            x[1] - x[0]
+        };
+        let largest_change = cpu.iter().map(|r| change(r).abs()).fold(0.0, f64::max);
+        let largest_value = cpu
+            .iter()
+            .map(|r| series(r, channel)[1].abs())
+            .fold(0.0, f64::max);
+        let bound = 1e-3 * largest_change + 4.0 * f32::EPSILON as f64 * largest_value;
+        let error = gpu
+            .iter()
+            .zip(&cpu)
+            .map(|(g, c)| (series(g, channel)[1] - series(c, channel)[1]).abs())
+            .fold(0.0, f64::max);
+        println!("one step {channel}: max error {error:.3e}, bound {bound:.3e}");
+        assert!(error <= bound, "{channel}: {error:e} > {bound:e}");
+    }
+}
+
+/// 60 s trajectories sampled every 0.1 s: each platform DOF of each realisation within 1e-3
+/// of that DOF's range over the realisation (issue 4's item 2). From rest the platform
+/// surges ~10 m and pitches ~5° in the first minute, so the range is the scale of the motion
+/// and the bound says the trajectories lie on top of each other.
+fn trajectories(ctx: &GpuContext, seed: u64) {
+    let s = load_case(60.0, 0.1, seed);
+    let (gpu, cpu) = both(ctx, &s);
+    for channel in PLATFORM_DOFS {
+        let mut worst: f64 = 0.0;
+        for (g, c) in gpu.iter().zip(&cpu) {
+            let (xg, xc) = (series(g, channel), series(c, channel));
+            assert_eq!(xg.len(), xc.len(), "{channel}: samples");
+            let max = xc.iter().copied().fold(f64::MIN, f64::max);
+            let min = xc.iter().copied().fold(f64::MAX, f64::min);
+            let range = (max - min).max(f64::MIN_POSITIVE);
+            let error = xg
+                .iter()
+                .zip(xc)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+            worst = worst.max(error / range);
+        }
+        println!("60 s {channel}: max error / range {worst:.3e}");
+        assert!(worst <= 1e-3, "{channel}: {worst:e} of the range");
+    }
+}
+
+#[test]
+fn one_step_and_sixty_second_trajectories_match_the_cpu() {
+    let _runtime = RuntimeDir::set("gpu_parity_step");
+    let Some(ctx) = context() else { return };
+    let seed = seed();
+    println!("seed {seed} (FOWT_PARITY_SEED={seed} repeats this run)");
+    one_step(&ctx, seed);
+    trajectories(&ctx, seed);
+}
