@@ -314,3 +314,46 @@ struct ElementOutput {
     converged: u32,
     _pad0: u32,
 }
+
+// ---- Hydrostatics, controller and wind (src/gpu/hydrostatics.rs, controller.rs, wind.rs;
+// shaders/hydrostatics.wgsl, controller.wgsl, wind.wgsl) ----
+
+// The spar's hydrostatic constants (src/gpu/layout.rs `HydrostaticsParams`, a uniform).
+struct HydrostaticsParams {
+    // Water density times gravity rho g, N/m^3.
+    rho_g: f32,
+    // Keel and top heights of the body, body frame, m.
+    keel_z: f32,
+    top_z: f32,
+    // Cylinder and frustum pieces in `spar_sections`.
+    sections: u32,
+}
+
+// One cylinder or frustum piece of the spar between two stations (src/model/spar.rs `Spar`).
+struct SparSectionGpu {
+    // Bottom and top station heights, body frame, m.
+    z0: f32,
+    z1: f32,
+    // Diameter at z0 (m) and its slope dD/dz along the piece.
+    diameter: f32,
+    slope: f32,
+    // Volume ∫A dz (m^3) and first moment ∫A z dz (m^4) of the pieces below z0 (f64 sums).
+    volume_below: f32,
+    moment_below: f32,
+    _pad0: u32,
+    _pad1: u32,
+}
+
+// One pose's buoyancy (src/model/hydrostatics.rs `Buoyancy`).
+struct BuoyancyOutput {
+    // rho g V z-hat (N) and its moment about the displaced PRP (N m), inertial (w unused).
+    force: vec4<f32>,
+    moment: vec4<f32>,
+    // Centre of buoyancy, inertial, m (w unused).
+    centre: vec4<f32>,
+    // Submerged volume, m^3.
+    volume: f32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
+}

@@ -212,6 +212,9 @@ fn rust_layouts() -> Vec<RustLayout> {
             _pad0
         }),
     ]
+    .into_iter()
+    .chain(model_layouts())
+    .collect()
 }
 
 #[test]
@@ -271,4 +274,73 @@ fn catenary_kernel_validates() {
     .validate(&module)
     .unwrap_or_else(|e| panic!("catenary.wgsl invalid: {e:?}"));
     assert!(module.entry_points.iter().any(|e| e.name == "main"));
+}
+
+// ---- Hydrostatics, controller and wind (src/gpu/hydrostatics.rs, controller.rs, wind.rs) ----
+
+/// The structs of the hydrostatics, controller and wind ports, chained onto
+/// [`rust_layouts`].
+fn model_layouts() -> Vec<RustLayout> {
+    vec![
+        rust_layout!(HydrostaticsParams {
+            rho_g,
+            keel_z,
+            top_z,
+            sections
+        }),
+        rust_layout!(SparSectionGpu {
+            z0,
+            z1,
+            diameter,
+            slope,
+            volume_below,
+            moment_below,
+            _pad0,
+            _pad1
+        }),
+        rust_layout!(BuoyancyOutput {
+            force,
+            moment,
+            centre,
+            volume,
+            _pad0,
+            _pad1,
+            _pad2
+        }),
+    ]
+}
+
+/// Parses and validates a complete kernel source, printing naga's diagnostic on failure.
+fn validated(name: &str, source: &str) -> naga::Module {
+    let module = naga::front::wgsl::parse_str(source)
+        .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(source)));
+    naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::empty(),
+    )
+    .validate(&module)
+    .unwrap_or_else(|e| panic!("{name} invalid: {e:?}"));
+    module
+}
+
+/// The standalone kernels as wgpu will compile them parse, validate and have `main`.
+#[test]
+fn model_kernels_validate() {
+    let kernels = [(
+        "kernels/hydrostatics.wgsl",
+        fowt::gpu::hydrostatics_kernel_source(),
+    )];
+    for (name, source) in &kernels {
+        let module = validated(name, source);
+        assert!(
+            module.entry_points.iter().any(|e| e.name == "main"),
+            "{name}"
+        );
+    }
+}
+
+/// The uniforms of the model ports have sizes that are multiples of 16 bytes.
+#[test]
+fn model_uniforms_fit() {
+    assert_eq!(size_of::<HydrostaticsParams>() % 16, 0);
 }

@@ -42,3 +42,21 @@ pub fn shader_source(kernel: &str) -> String {
 pub fn bem_source() -> String {
     shader_source(&format!("{AIRFOIL_WGSL}\n{BEM_WGSL}"))
 }
+
+// ---- Hydrostatics, controller and wind: pure WGSL functions for the fused kernel, each with
+// a standalone parity kernel under shaders/kernels/ ----
+
+pub mod hydrostatics;
+mod standalone;
+
+/// `shaders/hydrostatics.wgsl`: `buoyancy` and its data bindings (group 0, bindings 9–10),
+/// without [`COMMON_WGSL`].
+pub const HYDROSTATICS_WGSL: &str = include_str!("../../shaders/hydrostatics.wgsl");
+/// `shaders/kernels/hydrostatics.wgsl`: the standalone `buoyancy` kernel (I/O in group 1).
+pub const HYDROSTATICS_KERNEL_WGSL: &str = include_str!("../../shaders/kernels/hydrostatics.wgsl");
+
+/// The complete source of the standalone buoyancy kernel: [`COMMON_WGSL`],
+/// [`HYDROSTATICS_WGSL`], [`HYDROSTATICS_KERNEL_WGSL`].
+pub fn hydrostatics_kernel_source() -> String {
+    shader_source(&format!("{HYDROSTATICS_WGSL}\n{HYDROSTATICS_KERNEL_WGSL}"))
+}

@@ -1,0 +1,118 @@
+//! What the standalone parity kernels of `shaders/kernels/` share: each reads an array of
+//! inputs at `@group(1) @binding(0)` and writes one output per input at
+//! `@group(1) @binding(1)`, one invocation per element (`@workgroup_size(64)`, the count
+//! taken from `arrayLength` of the outputs), with its model's data resident in the other
+//! groups. The fused kernel binds the same model data in the same groups.
+
+use crate::gpu::buffers::{entry, output_buffer, read_back, staging_for, storage};
+use crate::gpu::context::{GpuContext, GpuError};
+use bytemuck::Pod;
+
+/// Invocations per workgroup, `@workgroup_size` of every standalone kernel.
+const WORKGROUP_SIZE: u32 = 64;
+
+/// Bind group of the standalone kernels' inputs and outputs.
+const IO_GROUP: u32 = 1;
+
+/// A compiled standalone kernel.
+#[derive(Debug)]
+pub(crate) struct Standalone {
+    pipeline: wgpu::ComputePipeline,
+}
+
+impl Standalone {
+    /// Compiles `source` (complete, with its entry point `main`); the bind group layouts are
+    /// derived from the shader.
+    pub(crate) fn new(ctx: &GpuContext, label: &str, source: String) -> Self {
+        let module = ctx
+            .device
+            .create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some(label),
+                source: wgpu::ShaderSource::Wgsl(source.into()),
+            });
+        let pipeline = ctx
+            .device
+            .create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                label: Some(label),
+                layout: None,
+                module: &module,
+                entry_point: Some("main"),
+                compilation_options: Default::default(),
+                cache: None,
+            });
+        Self { pipeline }
+    }
+
+    /// A bind group of `group` holding `entries` (resident model data).
+    pub(crate) fn bind_group(
+        &self,
+        ctx: &GpuContext,
+        group: u32,
+        entries: &[wgpu::BindGroupEntry<'_>],
+    ) -> wgpu::BindGroup {
+        ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: None,
+            layout: &self.pipeline.get_bind_group_layout(group),
+            entries,
+        })
+    }
+
+    /// One output per element of `inputs`, with the bind groups `resident` (group index, bind
+    /// group) set. Fails with [`GpuError::BatchTooLarge`] when the batch exceeds the device's
+    /// binding size or workgroup count; split it then.
+    pub(crate) fn run<I: Pod, O: Pod>(
+        &self,
+        ctx: &GpuContext,
+        resident: &[(u32, &wgpu::BindGroup)],
+        inputs: &[I],
+    ) -> Result<Vec<O>, GpuError> {
+        if inputs.is_empty() {
+            return Ok(Vec::new());
+        }
+        let workgroups = check_batch(ctx, inputs.len(), size_of::<I>().max(size_of::<O>()))?;
+        let device = &ctx.device;
+        let input = storage(device, "standalone inputs", inputs);
+        let output = output_buffer::<O>(device, "standalone outputs", inputs.len());
+        let io = self.bind_group(ctx, IO_GROUP, &[entry(0, &input), entry(1, &output)]);
+        let mut encoder = device.create_command_encoder(&Default::default());
+        {
+            let mut pass = encoder.begin_compute_pass(&Default::default());
+            pass.set_pipeline(&self.pipeline);
+            for &(group, bind_group) in resident {
+                pass.set_bind_group(group, bind_group, &[]);
+            }
+            pass.set_bind_group(IO_GROUP, &io, &[]);
+            pass.dispatch_workgroups(workgroups, 1, 1);
+        }
+        let staging = staging_for(device, &mut encoder, &output);
+        ctx.queue.submit([encoder.finish()]);
+        read_back(ctx, &staging)
+    }
+}
+
+/// The workgroup count of `n` elements of at most `record` bytes each, within the device's
+/// binding size and workgroup limits.
+fn check_batch(ctx: &GpuContext, n: usize, record: usize) -> Result<u32, GpuError> {
+    let limits = ctx.limits();
+    let binding = limits
+        .max_storage_buffer_binding_size
+        .min(limits.max_buffer_size);
+    let bytes = (n * record) as u64;
+    if bytes > binding {
+        return Err(GpuError::BatchTooLarge {
+            what: "input or output bytes",
+            value: bytes,
+            limit: binding,
+        });
+    }
+    let workgroups = n.div_ceil(WORKGROUP_SIZE as usize) as u64;
+    let max_groups = u64::from(limits.max_compute_workgroups_per_dimension);
+    if workgroups > max_groups {
+        return Err(GpuError::BatchTooLarge {
+            what: "workgroups",
+            value: workgroups,
+            limit: max_groups,
+        });
+    }
+    Ok(workgroups as u32)
+}
