@@ -36,9 +36,9 @@ use crate::gpu::buffers::{
 use crate::gpu::catenary::gpu_lines;
 use crate::gpu::context::{GpuContext, GpuError};
 use crate::gpu::controller::ControllerGpu;
-use crate::gpu::hydrostatics::HydrostaticsData;
+use crate::gpu::hydrostatics::spar_sections;
 use crate::gpu::layout::{
-    ChannelStats, LineOutput, MassGpu, MorisonParams, Params, SIM_DIVERGED, SIM_DONE,
+    ChannelStats, HydrostaticsParams, LineOutput, MassGpu, MorisonParams, Params, SIM_DIVERGED, SIM_DONE,
     SIM_NOT_KEPT, SimParams, SimState, StateGpu, TurningMeta,
 };
 use crate::gpu::morison::{SeaData, morison_loop_trips, strips};
@@ -91,10 +91,13 @@ impl Default for GpuSettings {
 /// blades × elements × (Brent budget + bracketing and polar steps), the Morison strips ×
 /// components, the catenary's lines × Newton × line-search budget, the hydrostatics, the
 /// elevation, statistics and turning points of one sample, and a margin for the rigid body.
-pub fn trips_per_evaluation(s: &Scenario, components: usize, hydrostatics: u64) -> u64 {
+pub fn trips_per_evaluation(s: &Scenario, components: usize) -> u64 {
     let bem = (s.rotor.num_blades * s.rotor.elements.len()) as u64 * (BRENT_ITERATIONS as u64 + 100);
     let morison = morison_loop_trips(System::new(s).morison.strips.len(), components);
     let catenary = (s.mooring.lines.len() * MAX_ITERATIONS * (MAX_HALVINGS + 1)) as u64;
+    // shaders/hydrostatics.wgsl: 2 trips per section for the edge roots, 3 for the submerged
+    // moments, 5 for the band.
+    let hydrostatics = 10 * s.spar.z.len() as u64;
     let sample = components as u64 + 2 * MAX_CHANNELS as u64;
     bem + morison + catenary + hydrostatics + sample + 500
 }
@@ -303,8 +306,7 @@ pub fn run_gpu(
         .collect();
     let tau = 0.5 * scenario.simulation.dt;
     let sea_data = SeaData::new(ctx, &seas, tau)?;
-    let hydrostatics = HydrostaticsData::new(ctx, &sys.spar, &sys.environment);
-    let trips = trips_per_evaluation(scenario, sea_data.most_components, hydrostatics.loop_trips());
+    let trips = trips_per_evaluation(scenario, sea_data.most_components);
     params.evaluations = match settings.evaluations_per_dispatch {
         Some(e) => e.max(1),
         None if ctx.adapter.is_software() => {
@@ -319,7 +321,7 @@ pub fn run_gpu(
         }
         None => (HARDWARE_STEPS_PER_DISPATCH * (4 + 1)) as u32,
     };
-    let readback = dispatch(ctx, scenario, &sys, &params, &starts, &sea_data, &hydrostatics, &winds, kept)?;
+    let readback = dispatch(ctx, scenario, &sys, &params, &starts, &sea_data, &winds, kept)?;
     Ok(collect(scenario, &params, starts, &readback))
 }
 
@@ -332,7 +334,6 @@ fn dispatch(
     params: &SimParams,
     starts: &[Start],
     sea_data: &SeaData,
-    hydrostatics: &HydrostaticsData,
     winds: &[crate::model::wind::WindSeries],
     kept: usize,
 ) -> Result<Readback, GpuError> {
@@ -391,7 +392,13 @@ fn dispatch(
         entry(12, &sim),
         entry(13, &fatigue_buf),
     ]);
-    model_entries.extend(hydrostatics.entries());
+    let hydrostatics = uniform(
+        device,
+        "hydrostatics",
+        &HydrostaticsParams::new(&sys.spar, &sys.environment),
+    );
+    let sections = storage(device, "spar sections", &spar_sections(&sys.spar));
+    model_entries.extend([entry(9, &hydrostatics), entry(10, &sections)]);
     let mut environment_entries = sea_data.entries().to_vec();
     environment_entries.extend(wind.entries());
     let group = |g: u32, label: &str, entries: &[wgpu::BindGroupEntry]| {
