@@ -615,59 +615,6 @@ mod tests {
 pub struct MassGpu {
     /// kg.
     pub mass: f32,
-
-// ---- Hydrostatics, controller and wind (src/gpu/hydrostatics.rs, controller.rs, wind.rs;
-// shaders/hydrostatics.wgsl, controller.wgsl, wind.wgsl) ----
-
-/// The spar's hydrostatic constants (a uniform, 16 bytes), built by
-/// [`HydrostaticsParams::new`](crate::gpu::hydrostatics).
-#[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
-pub struct HydrostaticsParams {
-    /// Water density times gravity ρ g, N/m³.
-    pub rho_g: f32,
-    /// Keel height of the body, body frame, m.
-    pub keel_z: f32,
-    /// Top height of the body, body frame, m.
-    pub top_z: f32,
-    /// Cylinder and frustum pieces in the [`SparSectionGpu`] array.
-    pub sections: u32,
-}
-
-/// One cylinder or frustum piece of the spar between two stations, f32.
-#[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
-pub struct SparSectionGpu {
-    /// Bottom station height, body frame, m.
-    pub z0: f32,
-    /// Top station height, body frame, m.
-    pub z1: f32,
-    /// Diameter at `z0`, m.
-    pub diameter: f32,
-    /// dD/dz along the piece (computed in f64).
-    pub slope: f32,
-    /// Volume ∫A dz of the pieces below `z0`, m³ (summed in f64).
-    pub volume_below: f32,
-    /// First moment ∫A z dz of the pieces below `z0`, m⁴ (summed in f64).
-    pub moment_below: f32,
-    /// Padding.
-    pub _pad0: u32,
-    /// Padding.
-    pub _pad1: u32,
-}
-
-/// One pose's buoyancy ([`Buoyancy`](crate::model::hydrostatics::Buoyancy), f32).
-#[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
-pub struct BuoyancyOutput {
-    /// ρ g V ẑ, N (w unused).
-    pub force: [f32; 4],
-    /// Its moment about the displaced PRP, inertial, N·m (w unused).
-    pub moment: [f32; 4],
-    /// Centre of buoyancy, inertial, m (w unused).
-    pub centre: [f32; 4],
-    /// Submerged volume, m³.
-    pub volume: f32,
     /// Padding.
     pub _pad0: u32,
     /// Padding.
@@ -837,5 +784,64 @@ pub struct TurningMeta {
     pub samples: u32,
     /// Padding.
     pub _pad0: u32,
+}
 
+// ---- Hydrostatics, controller and wind (src/gpu/hydrostatics.rs, controller.rs, wind.rs;
+// shaders/hydrostatics.wgsl, controller.wgsl, wind.wgsl) ----
+
+/// The spar's hydrostatic constants (a uniform, 16 bytes), built by
+/// [`HydrostaticsParams::new`](crate::gpu::hydrostatics).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
+pub struct HydrostaticsParams {
+    /// Water density times gravity ρ g, N/m³.
+    pub rho_g: f32,
+    /// Keel height of the body, body frame, m.
+    pub keel_z: f32,
+    /// Top height of the body, body frame, m.
+    pub top_z: f32,
+    /// Cylinder and frustum pieces in the [`SparSectionGpu`] array.
+    pub sections: u32,
+}
+
+/// One cylinder or frustum piece of the spar between two stations, f32.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
+pub struct SparSectionGpu {
+    /// Bottom station height, body frame, m.
+    pub z0: f32,
+    /// Top station height, body frame, m.
+    pub z1: f32,
+    /// Diameter at `z0`, m.
+    pub diameter: f32,
+    /// dD/dz along the piece (computed in f64).
+    pub slope: f32,
+    /// Volume ∫A dz of the pieces below `z0`, m³ (summed in f64).
+    pub volume_below: f32,
+    /// First moment ∫A z dz of the pieces below `z0`, m⁴ (summed in f64).
+    pub moment_below: f32,
+    /// Padding.
+    pub _pad0: u32,
+    /// Padding.
+    pub _pad1: u32,
+}
+
+/// One pose's buoyancy ([`Buoyancy`](crate::model::hydrostatics::Buoyancy), f32).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
+pub struct BuoyancyOutput {
+    /// ρ g V ẑ, N (w unused).
+    pub force: [f32; 4],
+    /// Its moment about the displaced PRP, inertial, N·m (w unused).
+    pub moment: [f32; 4],
+    /// Centre of buoyancy, inertial, m (w unused).
+    pub centre: [f32; 4],
+    /// Submerged volume, m³.
+    pub volume: f32,
+    /// Padding.
+    pub _pad0: u32,
+    /// Padding.
+    pub _pad1: u32,
+    /// Padding.
+    pub _pad2: u32,
 }
