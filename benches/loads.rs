@@ -41,6 +41,27 @@ fn moving_platform() -> Motion {
     }
 }
 
+/// Benchmarks `<name> warm` and `<name> cold`: `evaluate` on `state` after `warm` restored
+/// the previous step's solution (each evaluation starts from it, not from its own, as in a
+/// simulation) or after `cold` cleared it.
+fn warm_and_cold<S>(
+    c: &mut Criterion,
+    name: &str,
+    state: &mut S,
+    warm: impl Fn(&mut S),
+    cold: impl Fn(&mut S),
+    evaluate: impl Fn(&mut S) -> f64,
+) {
+    for (start, reset) in [("warm", &warm as &dyn Fn(&mut S)), ("cold", &cold)] {
+        c.bench_function(&format!("{name} {start}"), |b| {
+            b.iter(|| {
+                reset(state);
+                evaluate(state)
+            })
+        });
+    }
+}
+
 fn oc3() -> Scenario {
     scenario::load(Path::new("scenarios/oc3_hywind.toml"), &[]).expect("default scenario loads")
 }
@@ -82,37 +103,24 @@ fn rotor(c: &mut Criterion, s: &Scenario) {
         &earlier_state,
         &mut previous,
     );
-    let mut out = previous.clone();
-    let name = "bem/rotor_loads 11.4 m/s 12.1 rpm shear moving";
-    c.bench_function(&format!("{name} warm"), |b| {
-        b.iter(|| {
-            // Each evaluation starts from the previous step's solution, not from its own.
-            out.elements.copy_from_slice(&previous.elements);
+    warm_and_cold(
+        c,
+        "bem/rotor_loads 11.4 m/s 12.1 rpm shear moving",
+        &mut previous.clone(),
+        |out| out.elements.copy_from_slice(&previous.elements),
+        RotorLoads::forget_warm_start,
+        |out| {
             rotor_loads(
                 rotor,
                 rho,
                 black_box(&inflow),
                 black_box(&motion),
                 black_box(&state),
-                &mut out,
+                out,
             );
             out.thrust
-        })
-    });
-    c.bench_function(&format!("{name} cold"), |b| {
-        b.iter(|| {
-            out.forget_warm_start();
-            rotor_loads(
-                rotor,
-                rho,
-                black_box(&inflow),
-                black_box(&motion),
-                black_box(&state),
-                &mut out,
-            );
-            out.thrust
-        })
-    });
+        },
+    );
 }
 
 fn mooring(c: &mut Criterion, s: &Scenario) {
@@ -126,22 +134,17 @@ fn mooring(c: &mut Criterion, s: &Scenario) {
     let mut out = MooringLoads::new(m);
     let mut warm0 = vec![(0.0, 0.0); m.lines.len()];
     mooring_loads(m, &Pose::from_dofs(&previous), &mut warm0, &mut out).expect("converges");
-    let mut warm = warm0.clone();
-    c.bench_function("catenary/mooring_loads 3 lines warm", |b| {
-        b.iter(|| {
-            // Each evaluation starts from the previous step's solution, not from its own.
-            warm.copy_from_slice(&warm0);
-            mooring_loads(m, black_box(&pose), &mut warm, &mut out).expect("converges");
+    warm_and_cold(
+        c,
+        "catenary/mooring_loads 3 lines",
+        &mut (warm0.clone(), out),
+        |(warm, _)| warm.copy_from_slice(&warm0),
+        |(warm, _)| warm.fill((0.0, 0.0)),
+        |(warm, out)| {
+            mooring_loads(m, black_box(&pose), warm, out).expect("converges");
             out.wrench.force.x
-        })
-    });
-    c.bench_function("catenary/mooring_loads 3 lines cold", |b| {
-        b.iter(|| {
-            warm.fill((0.0, 0.0));
-            mooring_loads(m, black_box(&pose), &mut warm, &mut out).expect("converges");
-            out.wrench.force.x
-        })
-    });
+        },
+    );
 }
 
 fn morison(c: &mut Criterion, s: &Scenario) {

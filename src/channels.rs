@@ -12,6 +12,17 @@ pub struct Channel {
     pub fatigue: bool,
 }
 
+/// The platform DOF channels, in OpenFAST order: surge, sway, heave (m), roll, pitch, yaw
+/// (deg).
+pub const PLATFORM_DOFS: [&str; 6] = [
+    "PtfmSurge",
+    "PtfmSway",
+    "PtfmHeave",
+    "PtfmRoll",
+    "PtfmPitch",
+    "PtfmYaw",
+];
+
 /// Fatigue channels by default (names or prefixes): blade-root flapwise and tower-base
 /// fore-aft bending, and every fairlead and anchor tension.
 const FATIGUE: [&str; 4] = ["RootMyb1", "TwrBsMyt", "FAIRTEN", "ANCHTEN"];

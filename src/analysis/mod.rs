@@ -21,31 +21,13 @@ use self::page::{Page, Section};
 use self::psd::Welch;
 use self::stats::{ChannelStats, channel_stats};
 use self::svg::{Axis, Marker, Panel, Series, Style};
+use crate::channels::PLATFORM_DOFS;
 use crate::model::frame::Vec3;
 use crate::output::{Column, ColumnData, OutputError, Table, read_parquet, write_parquet};
 use std::path::{Path, PathBuf};
 
-/// The channels whose PSD is plotted (those present in the run).
-pub const PSD_PLOTS: [&str; 8] = [
-    "PtfmSurge",
-    "PtfmSway",
-    "PtfmHeave",
-    "PtfmRoll",
-    "PtfmPitch",
-    "PtfmYaw",
-    "RotThrust",
-    "FAIRTEN1",
-];
-
-/// The platform DOF channels, in OpenFAST order.
-const DOFS: [&str; 6] = [
-    "PtfmSurge",
-    "PtfmSway",
-    "PtfmHeave",
-    "PtfmRoll",
-    "PtfmPitch",
-    "PtfmYaw",
-];
+/// The channels whose PSD is plotted besides the [`PLATFORM_DOFS`] (those present in the run).
+pub const PSD_LOAD_PLOTS: [&str; 2] = ["RotThrust", "FAIRTEN1"];
 
 /// Largest relative deviation of a sampling interval from the mean interval: output times are
 /// multiples of the output interval, so only rounding (~1e-12 relative) is tolerated.
@@ -461,7 +443,7 @@ fn markers(sea: &Sea, opts: &Options, frequencies: &[f64], notes: &mut Vec<Strin
     inside
 }
 
-/// Log-log PSD plots of the [`PSD_PLOTS`] channels present.
+/// Log-log PSD plots of the [`PLATFORM_DOFS`] and [`PSD_LOAD_PLOTS`] channels present.
 fn psd_section(
     rec: &RunData,
     psd_table: &Table,
@@ -471,7 +453,7 @@ fn psd_section(
 ) -> Result<Section, AnalysisError> {
     let frequencies = welch.frequencies(rec.dt);
     let mut figures = Vec::new();
-    for name in PSD_PLOTS {
+    for &name in PLATFORM_DOFS.iter().chain(&PSD_LOAD_PLOTS) {
         let (Some((col, p)), Some((_, x))) =
             (f64_column(psd_table, name), f64_column(rec.table, name))
         else {
@@ -531,7 +513,7 @@ fn psd_section(
 /// converted from their recorded unit), or None when one is missing.
 fn platform_dofs(rec: &RunData) -> Option<[Vec<f64>; 6]> {
     let mut out: [Vec<f64>; 6] = Default::default();
-    for (o, name) in out.iter_mut().zip(DOFS) {
+    for (o, name) in out.iter_mut().zip(PLATFORM_DOFS) {
         let (c, x) = f64_column(rec.table, name)?;
         *o = match c.unit.as_str() {
             "deg" => x.iter().map(|v| v.to_radians()).collect(),

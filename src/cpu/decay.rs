@@ -2,18 +2,19 @@
 //! offset in one DOF; the damped natural period and damping ratio of that DOF's response.
 
 use super::{Record, RunOptions, Status, run};
+use crate::channels::PLATFORM_DOFS;
 use crate::scenario::Scenario;
 use crate::scenario::schema::WaveKind;
 use crate::stats::decay::{self, Decay};
 
 /// The six platform DOFs with their output channels.
 pub const DOFS: [(&str, &str); 6] = [
-    ("surge", "PtfmSurge"),
-    ("sway", "PtfmSway"),
-    ("heave", "PtfmHeave"),
-    ("roll", "PtfmRoll"),
-    ("pitch", "PtfmPitch"),
-    ("yaw", "PtfmYaw"),
+    ("surge", PLATFORM_DOFS[0]),
+    ("sway", PLATFORM_DOFS[1]),
+    ("heave", PLATFORM_DOFS[2]),
+    ("roll", PLATFORM_DOFS[3]),
+    ("pitch", PLATFORM_DOFS[4]),
+    ("yaw", PLATFORM_DOFS[5]),
 ];
 
 /// Extremes smaller than this fraction of the first half-cycle amplitude are numerical
