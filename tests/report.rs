@@ -1,6 +1,7 @@
 //! `fowt report`: the report files of a scatter-diagram and a Monte-Carlo ensemble, the
-//! lifetime DEL against a hand computation from the realisations table, and sharded parts
-//! giving the same report as the unsharded run.
+//! lifetime DEL against a hand computation from the realisations table, sharded parts
+//! giving the same report as the unsharded run, and the worst realisation's time series
+//! plotted when it was kept and asked for when not.
 
 use fowt::output::{ColumnData, read_parquet};
 use serde_json::Value;
@@ -113,6 +114,14 @@ fn check_files(out: &Path) {
         }
     }
     assert!(fitted >= 3, "only {fitted} of 5 Gumbel fits");
+    // No series kept: every extreme names its worst realisation and asks for its series.
+    for (c, ch) in e["channels"].as_object().unwrap() {
+        let w = &ch["worst"];
+        assert!(w["series"].is_null() && w["plot"].is_null(), "{c}: {w}");
+        let i = w["index"].as_i64().unwrap();
+        assert!(html.contains(&format!("not kept: rerun with --keep-series {i}</td>")));
+        assert!(!out.join(format!("worst_{c}.svg")).exists(), "{c}");
+    }
     let f = json(out, "fatigue.json");
     for c in ["RootMyb1", "TwrBsMyt", "FAIRTEN1", "ANCHTEN3"] {
         for m in ["m3", "m4", "m5", "m10"] {
@@ -221,6 +230,145 @@ fn monte_carlo_shards_give_the_unsharded_report_and_foreign_parts_are_refused() 
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("disagree"));
     for d in [all, s1, s2, r_all, r_shards, other] {
+        let _ = std::fs::remove_dir_all(d);
+    }
+}
+
+fn i64s(t: &fowt::output::Table, name: &str) -> Vec<i64> {
+    match &t.column(name).unwrap().data {
+        ColumnData::I64(v) => v.clone(),
+        other => panic!("{name}: {other:?}"),
+    }
+}
+
+/// An f64 as it reads back from the report's JSON: serde_json's default parser may land one
+/// ulp off the written value (serde-rs/json#707), but writing and reading the same f64 the
+/// same way gives the same result, so the comparison stays exact.
+fn as_json(x: f64) -> f64 {
+    serde_json::from_str(&serde_json::to_string(&x).unwrap()).unwrap()
+}
+
+/// Two shards of a 3-realisation Monte-Carlo, each keeping the series of its realisations:
+/// every extreme's worst realisation is the realisations table's arg-max of sign · value, its
+/// series is found in whichever folder holds it, plotted, inlined in report.html, and its
+/// peak is the table's value. With the worst surge realisation's file removed, the page
+/// names the `--keep-series` to rerun with and draws no plot for the extremes it was worst in.
+#[test]
+fn worst_realisation_series_is_plotted_when_kept_and_asked_for_when_not() {
+    let shards = [tmp("worst-s1"), tmp("worst-s2")];
+    let (kept, lost) = (tmp("worst-kept-report"), tmp("worst-lost-report"));
+    for (k, dir) in shards.iter().enumerate() {
+        ok(&[
+            "ensemble",
+            "scenarios/dlc16_extremes.toml",
+            "--realisations",
+            "3",
+            "--set",
+            "simulation.duration=20",
+            "--keep-series",
+            "0,1,2",
+            "--shard",
+            &format!("{}/2", k + 1),
+            "--out",
+            path(dir),
+        ]);
+    }
+    report(&[&shards[0], &shards[1]], &kept);
+    let parts: Vec<_> = shards
+        .iter()
+        .map(|d| {
+            read_parquet(&fowt::ensemble::runner::result_files(d).unwrap()[0])
+                .unwrap()
+                .0
+        })
+        .collect();
+    let table = fowt::ensemble::runner::concat_sorted(&parts);
+    let index = i64s(&table, "index");
+    assert_eq!(index, [0, 1, 2]);
+    let e = json(&kept, "extremes.json");
+    let html = std::fs::read_to_string(kept.join("report.html")).unwrap();
+    let mut plots = 0;
+    for (name, ch) in e["channels"].as_object().unwrap() {
+        let w = &ch["worst"];
+        let sign = ch["fitted_sign"].as_f64().unwrap();
+        let values = f64s(&table, name);
+        let row = (1..values.len()).fold(0, |b, i| {
+            if sign * values[i] > sign * values[b] {
+                i
+            } else {
+                b
+            }
+        });
+        assert_eq!(w["index"].as_i64(), Some(index[row]), "{name}");
+        assert_eq!(w["value"].as_f64(), Some(as_json(values[row])), "{name}");
+        // Round-robin shards: realisation i lies in shard i mod 2.
+        let file = shards[row % 2].join(format!("timeseries_{row}.parquet"));
+        assert_eq!(w["series"].as_str(), Some(path(&file)), "{name}");
+        let (series, _) = read_parquet(&file).unwrap();
+        let channel = &name[..name.len() - 4];
+        let (time, x) = (f64s(&series, "Time"), f64s(&series, channel));
+        let peak = time
+            .iter()
+            .position(|&t| Some(as_json(t)) == w["peak_time_s"].as_f64())
+            .unwrap();
+        // The ensemble took the table's extreme over exactly these samples and wrote both
+        // files from the same f64s: the peak is that number, not one close to it.
+        assert_eq!(x[peak], values[row], "{name}");
+        assert!(x.iter().all(|&v| sign * v <= sign * x[peak]), "{name}");
+        let plot = w["plot"].as_str().unwrap();
+        assert_eq!(plot, format!("worst_{name}.svg"));
+        let svg = std::fs::read_to_string(kept.join(plot)).unwrap();
+        assert!(
+            svg.starts_with("<svg") && svg.contains("<polyline"),
+            "{name}"
+        );
+        let seed = i64s(&table, "seed")[row];
+        assert_eq!(w["seed"].as_i64(), Some(seed), "{name}");
+        assert!(svg.contains(&format!("{name}: realisation {row} (seed {seed})")));
+        assert!(html.contains(svg.trim()), "{plot} is not inlined");
+        assert!(
+            html.contains(&format!("{plot}</td>")),
+            "{plot} is not named"
+        );
+        plots += 1;
+    }
+    assert_eq!(html.matches("<svg").count(), 3 + plots);
+    assert!(!html.contains("not kept"));
+
+    let surge = e["channels"]["PtfmSurge_max"]["worst"]["index"]
+        .as_i64()
+        .unwrap();
+    let gone = shards[surge as usize % 2].join(format!("timeseries_{surge}.parquet"));
+    std::fs::remove_file(gone).unwrap();
+    report(&[&shards[0], &shards[1]], &lost);
+    let e = json(&lost, "extremes.json");
+    let html = std::fs::read_to_string(lost.join("report.html")).unwrap();
+    let note = format!("not kept: rerun with --keep-series {surge}</td>");
+    assert!(html.contains(&note));
+    assert!(html.contains(&format!("--keep-series {surge} --out NEW_DIR")));
+    for (name, ch) in e["channels"].as_object().unwrap() {
+        let w = &ch["worst"];
+        let missing = w["index"].as_i64() == Some(surge);
+        assert_eq!(w["series"].is_null(), missing, "{name}");
+        assert_eq!(lost.join(format!("worst_{name}.svg")).exists(), !missing);
+    }
+    // Another realisation's file under the worst one's name is a stale series, refused.
+    let other = (surge + 1) % 3;
+    std::fs::copy(
+        shards[other as usize % 2].join(format!("timeseries_{other}.parquet")),
+        shards[surge as usize % 2].join(format!("timeseries_{surge}.parquet")),
+    )
+    .unwrap();
+    let o = fowt(&[
+        "report",
+        "--out",
+        path(&lost),
+        path(&shards[0]),
+        path(&shards[1]),
+    ]);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("a series of another run"));
+    for d in shards.iter().chain([&kept, &lost]) {
         let _ = std::fs::remove_dir_all(d);
     }
 }

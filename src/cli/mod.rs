@@ -48,6 +48,11 @@ pub enum Command {
     /// Spectra, CG trajectory, Poincaré map and statistics of a run: RUN_DIR/report.html.
     Analyse(analyse::AnalyseArgs),
     /// Extremes, fatigue and plots of ensemble results: REPORT_DIR/report.html and JSON.
+    ///
+    /// Each extreme's worst realisation (largest maximum, smallest minimum for the platform
+    /// minima) is named in report.html and extremes.json; its time series is plotted
+    /// (worst_<extreme>.svg) when `fowt ensemble --keep-series` kept it, otherwise the page
+    /// gives the --keep-series to rerun the ensemble with.
     Report(report::ReportArgs),
 }
 

@@ -7,7 +7,8 @@ use std::path::PathBuf;
 /// Arguments of `fowt report`.
 #[derive(Debug, Args)]
 pub struct ReportArgs {
-    /// Result folders of `fowt ensemble` (their realisations*.parquet parts are merged).
+    /// Result folders of `fowt ensemble` (their realisations*.parquet parts are merged, and
+    /// their timeseries_<index>.parquet files give the worst realisations' plots).
     #[arg(required = true)]
     dirs: Vec<PathBuf>,
     /// Report folder; default: the first result folder's `report/`.
@@ -24,12 +25,12 @@ pub fn run(a: &ReportArgs) -> Result<(), Box<dyn std::error::Error>> {
         return Err("--exposure-years: must be positive".into());
     }
     let out = a.out.clone().unwrap_or_else(|| a.dirs[0].join("report"));
-    let m = report::write_report(&a.dirs, &out, a.exposure_years)?;
+    let w = report::write_report(&a.dirs, &out, a.exposure_years)?;
     let summary = serde_json::json!({
         "out": out.display().to_string(),
-        "realisations": m.ok.len(),
-        "diverged": m.diverged(),
-        "files": report::FILES,
+        "realisations": w.merged.ok.len(),
+        "diverged": w.merged.diverged(),
+        "files": w.files,
     });
     println!("{}", serde_json::to_string_pretty(&summary)?);
     Ok(())

@@ -1,5 +1,6 @@
 //! The report's SVG figures, drawn with [`crate::analysis::svg`].
 
+use super::worst::Worst;
 use super::{Extreme, FatigueResult};
 use crate::analysis::svg::{Axis, Marker, Panel, Series, Style, figure};
 use crate::stats::extremes::{Fit, Model};
@@ -194,4 +195,40 @@ pub fn del_per_bin(results: &[FatigueResult]) -> String {
         });
     }
     figure(&panels, COLUMNS)
+}
+
+/// The kept time series of an extreme's worst realisation, its peak marked (dashed line and a
+/// point); None when the series was not kept.
+pub fn worst_series(w: &Worst) -> Option<String> {
+    let k = w.series.as_ref()?;
+    let kind = if w.sign > 0.0 { "max" } else { "min" };
+    let panel = Panel {
+        title: format!("{}: realisation {} (seed {})", w.extreme, w.index, w.seed),
+        x: Axis::linear("Time (s)"),
+        y: Axis::linear(format!("{} ({})", w.channel, w.unit)),
+        series: vec![
+            Series {
+                points: k
+                    .time
+                    .iter()
+                    .copied()
+                    .zip(k.values.iter().copied())
+                    .collect(),
+                style: Style::Line,
+                colour: COLOURS[0],
+            },
+            Series {
+                points: vec![(k.peak_time, w.value)],
+                style: Style::Dots,
+                colour: COLOURS[1],
+            },
+        ],
+        markers: vec![Marker {
+            x: k.peak_time,
+            label: format!("{kind} {:.4e} {} at {:.3} s", w.value, w.unit, k.peak_time),
+            colour: COLOURS[1],
+        }],
+        empty_note: "no finite values".into(),
+    };
+    Some(figure(&[panel], 1))
 }

@@ -2,6 +2,7 @@
 //! page's sheet ([`crate::analysis::page::STYLE`]); no scripts or external files, so it opens
 //! offline.
 
+use super::worst::Worst;
 use super::{Extreme, FatigueResult, Merged, meta};
 use crate::analysis::svg::escape;
 use std::fmt::Write;
@@ -130,13 +131,79 @@ fn fatigue_table(s: &mut String, results: &[FatigueResult]) {
     s.push_str("</table>\n");
 }
 
-/// The HTML document: facts, the three figures and the extremes and fatigue tables.
+/// The worst realisations: a table (index, seed, value, and the peak time or the
+/// `--keep-series` that would keep the series), the kept series' plots, and the command that
+/// keeps every missing one.
+fn worst_section(s: &mut String, m: &Merged, worst: &[Worst], plots: &[Option<String>]) {
+    s.push_str(
+        "<h2>Worst realisations</h2>\n<p>The realisation with the largest maximum (smallest \
+         minimum for *_min) of each extreme, and its time series where fowt ensemble \
+         --keep-series kept it (timeseries_&lt;index&gt;.parquet in a result folder).</p>\n",
+    );
+    header(
+        s,
+        &[
+            "Extreme",
+            "Realisation",
+            "Seed",
+            "Value",
+            "Unit",
+            "Time series",
+        ],
+    );
+    for w in worst {
+        let series = match (&w.series, w.plot_name()) {
+            (Some(k), Some(plot)) => format!("peak at t = {:.3} s: {plot}", k.peak_time),
+            _ => format!("not kept: rerun with --keep-series {}", w.index),
+        };
+        let cells = [
+            w.extreme.clone(),
+            w.index.to_string(),
+            w.seed.to_string(),
+            number(w.value),
+            w.unit.clone(),
+            series,
+        ];
+        row(s, &cells);
+    }
+    s.push_str("</table>\n<div class=\"figs\">");
+    plots.iter().flatten().for_each(|svg| s.push_str(svg));
+    s.push_str("</div>\n");
+    let missing: std::collections::BTreeSet<i64> = worst
+        .iter()
+        .filter(|w| w.series.is_none())
+        .map(|w| w.index)
+        .collect();
+    if missing.is_empty() {
+        return;
+    }
+    let list: Vec<String> = missing.iter().map(i64::to_string).collect();
+    let command = format!(
+        "fowt ensemble {} --seed {} --realisations {} --keep-series {} --out NEW_DIR",
+        meta(&m.metadata, "scenario_file").unwrap_or("SCENARIO"),
+        meta(&m.metadata, "ensemble_seed").unwrap_or("SEED"),
+        meta(&m.metadata, "ensemble_realisations").unwrap_or("N"),
+        list.join(",")
+    );
+    let _ = writeln!(
+        s,
+        "<p>To keep every missing series, rerun <code>{}</code> with the original run's --set \
+         overrides, if any: a realisation depends on (seed, index) alone, so the rerun \
+         reproduces it.</p>",
+        escape(&command)
+    );
+}
+
+/// The HTML document: facts, the three figures, the worst realisations and the extremes and
+/// fatigue tables.
 pub fn page(
     m: &Merged,
     exposure_years: f64,
     ex: &[Extreme],
     fat: &[FatigueResult],
     svgs: &[String; 3],
+    worst: &[Worst],
+    plots: &[Option<String>],
 ) -> String {
     let mut s = format!(
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
@@ -189,6 +256,7 @@ pub fn page(
         s.push_str(svg);
         s.push_str("</div>\n");
     }
+    worst_section(&mut s, m, worst, plots);
     s.push_str("<h2>Extremes</h2>\n");
     extremes_table(&mut s, ex);
     s.push_str("<h2>Fatigue (lifetime DEL: 20 years, N_eq = 1e7)</h2>\n");

@@ -3,11 +3,15 @@
 //! extremes (Gumbel and GEV by maximum likelihood, return level for an exposure with a
 //! bootstrap interval, [`crate::stats::extremes`]) and forms each fatigue channel's DEL per
 //! bin and the probability-weighted lifetime DEL ([`crate::stats::fatigue`], MLife Theory
-//! Manual). Diverged realisations are counted but enter no statistic.
+//! Manual). Diverged realisations are counted but enter no statistic. Each extreme's worst
+//! realisation is named, and its time series plotted when `fowt ensemble --keep-series` kept
+//! it ([`worst`]).
 
 mod figures;
 mod html;
+pub mod worst;
 
+use crate::channels::PLATFORM_DOFS;
 use crate::ensemble::runner::{EnsembleError, concat_sorted, result_files};
 use crate::output::{ColumnData, OutputError, Table, read_parquet};
 use crate::stats::extremes::{self, Bootstrap, Fit, Model, YEAR_S};
@@ -16,31 +20,17 @@ use serde_json::{Value, json};
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 use thiserror::Error;
+use worst::Worst;
 
-/// Channels whose per-realisation maxima are fitted.
-pub const MAX_CHANNELS: [&str; 12] = [
-    "PtfmSurge",
-    "PtfmSway",
-    "PtfmHeave",
-    "PtfmRoll",
-    "PtfmPitch",
-    "PtfmYaw",
+/// Load channels whose per-realisation maxima are fitted, besides the maxima and minima of
+/// the [`PLATFORM_DOFS`].
+pub const LOAD_CHANNELS: [&str; 6] = [
     "RotThrust",
     "TwrBsMyt",
     "RootMyb1",
     "FAIRTEN1",
     "FAIRTEN2",
     "FAIRTEN3",
-];
-
-/// Channels whose per-realisation minima are fitted (the platform DOFs).
-pub const MIN_CHANNELS: [&str; 6] = [
-    "PtfmSurge",
-    "PtfmSway",
-    "PtfmHeave",
-    "PtfmRoll",
-    "PtfmPitch",
-    "PtfmYaw",
 ];
 
 /// Bootstrap of the return-level interval: B = 200 resamples, 95 %, a fixed seed so a report
@@ -215,10 +205,14 @@ pub struct Extreme {
     pub levels: Vec<(Model, extremes::Interval)>,
 }
 
-/// Every extreme of [`MAX_CHANNELS`] and [`MIN_CHANNELS`] present in the table.
+/// Every extreme present in the table: the maxima of the [`PLATFORM_DOFS`] and the
+/// [`LOAD_CHANNELS`], then the minima of the platform DOFs.
 pub fn extreme_analyses(m: &Merged, draws: f64) -> Vec<Extreme> {
-    let maxima = MAX_CHANNELS.iter().map(|c| (format!("{c}_max"), 1.0));
-    let minima = MIN_CHANNELS.iter().map(|c| (format!("{c}_min"), -1.0));
+    let maxima = PLATFORM_DOFS
+        .iter()
+        .chain(&LOAD_CHANNELS)
+        .map(|c| (format!("{c}_max"), 1.0));
+    let minima = PLATFORM_DOFS.iter().map(|c| (format!("{c}_min"), -1.0));
     maxima
         .chain(minima)
         .filter_map(|(name, sign)| {
@@ -275,9 +269,31 @@ fn fit_json(f: &Option<Fit>) -> Value {
     })
 }
 
-/// `extremes.json`: per analysed extreme its sample size, empirical exceedance, fits and
-/// return levels. Fit parameters refer to `sign · value`.
-pub fn extremes_json(m: &Merged, exposure_years: f64, draws: f64, ex: &[Extreme]) -> Value {
+/// `worst` of `extremes.json`: the worst realisation's index, seed and value, and the kept
+/// series (file, time of the peak, plot) or nulls.
+fn worst_json(w: Option<&Worst>) -> Value {
+    w.map_or(Value::Null, |w| {
+        let k = w.series.as_ref();
+        json!({
+            "index": w.index,
+            "seed": w.seed,
+            "value": w.value,
+            "series": k.map(|k| k.file.display().to_string()),
+            "peak_time_s": k.map(|k| k.peak_time),
+            "plot": w.plot_name(),
+        })
+    })
+}
+
+/// `extremes.json`: per analysed extreme its sample size, empirical exceedance, fits, return
+/// levels and worst realisation. Fit parameters refer to `sign · value`.
+pub fn extremes_json(
+    m: &Merged,
+    exposure_years: f64,
+    draws: f64,
+    ex: &[Extreme],
+    worst: &[Worst],
+) -> Value {
     let channels: serde_json::Map<String, Value> = ex
         .iter()
         .map(|e| {
@@ -302,6 +318,7 @@ pub fn extremes_json(m: &Merged, exposure_years: f64, draws: f64, ex: &[Extreme]
                 "gumbel": fit_json(&e.gumbel),
                 "gev": fit_json(&e.gev),
                 "return_level": levels,
+                "worst": worst_json(worst.iter().find(|w| w.extreme == e.name)),
             });
             (e.name.clone(), v)
         })
@@ -417,7 +434,8 @@ pub fn fatigue_json(m: &Merged, results: &[FatigueResult]) -> Value {
     })
 }
 
-/// Files a report consists of.
+/// Files every report consists of; besides them, `worst_<extreme>.svg` for each extreme whose
+/// worst realisation's series was kept.
 pub const FILES: [&str; 6] = [
     "extremes.json",
     "fatigue.json",
@@ -432,20 +450,29 @@ fn write_file(dir: &Path, name: &str, text: &str) -> Result<(), ReportError> {
     std::fs::write(&p, text).map_err(|e| ReportError::Io(p, e))
 }
 
-/// Merges `dirs` and writes the report files ([`FILES`]) into `out` (created if needed).
-/// Returns the merged realisations.
+/// What [`write_report`] did.
+#[derive(Debug, Clone)]
+pub struct Written {
+    /// The merged realisations.
+    pub merged: Merged,
+    /// The files written into the report folder: [`FILES`], then the worst-realisation plots.
+    pub files: Vec<String>,
+}
+
+/// Merges `dirs` and writes the report files into `out` (created if needed).
 pub fn write_report(
     dirs: &[PathBuf],
     out: &Path,
     exposure_years: f64,
-) -> Result<Merged, ReportError> {
+) -> Result<Written, ReportError> {
     let m = merge(dirs)?;
     let draws = extremes::draws(exposure_years * YEAR_S, m.duration);
     let ex = extreme_analyses(&m, draws);
     let fat = fatigue_results(&m)?;
+    let worst = worst::worst_realisations(&m, dirs, &ex)?;
     std::fs::create_dir_all(out).map_err(|e| ReportError::Io(out.into(), e))?;
     let pretty = |v: &Value| serde_json::to_string_pretty(v).unwrap_or_default();
-    let ej = extremes_json(&m, exposure_years, draws, &ex);
+    let ej = extremes_json(&m, exposure_years, draws, &ex, &worst);
     let fj = fatigue_json(&m, &fat);
     write_file(out, FILES[0], &pretty(&ej))?;
     write_file(out, FILES[1], &pretty(&fj))?;
@@ -457,7 +484,15 @@ pub fn write_report(
     for (name, svg) in FILES[2..5].iter().zip(&svgs) {
         write_file(out, name, svg)?;
     }
-    let page = html::page(&m, exposure_years, &ex, &fat, &svgs);
+    let mut files: Vec<String> = FILES.iter().map(|f| f.to_string()).collect();
+    let plots: Vec<Option<String>> = worst.iter().map(figures::worst_series).collect();
+    for (w, svg) in worst.iter().zip(&plots) {
+        if let (Some(name), Some(svg)) = (w.plot_name(), svg) {
+            write_file(out, &name, svg)?;
+            files.push(name);
+        }
+    }
+    let page = html::page(&m, exposure_years, &ex, &fat, &svgs, &worst, &plots);
     write_file(out, FILES[5], &page)?;
-    Ok(m)
+    Ok(Written { merged: m, files })
 }
