@@ -12,7 +12,8 @@ pub struct Channel {
     pub fatigue: bool,
 }
 
-/// The six platform DOF channels, surge to yaw.
+/// The platform DOF channels, in OpenFAST order: surge, sway, heave (m), roll, pitch, yaw
+/// (deg).
 pub const PLATFORM_DOFS: [&str; 6] = [
     "PtfmSurge",
     "PtfmSway",
