@@ -13,8 +13,8 @@
 //   overflows on λ₀ = 10⁶;
 // - the line properties are validated on the CPU when uploaded; EA arrives as its compliance
 //   1/EA (0 when inextensible) because WGSL implementations may assume there is no infinity.
-// Loop trip counts per invocation: lines × max_iterations × (max_halvings + 1) ≈ 3 × 40 × 13,
-// far below lavapipe's silent 65 535-iteration cut-off.
+// Loop trip counts per invocation: at most lines × max_iterations × (max_halvings + 1)
+// ≈ 3 × 40 × 13, far below lavapipe's silent 65 535-iteration cut-off; warm-started, ≈ 3 × 2.
 // The model data are bindings 7-8 of the model group (0); common.wgsl is prepended to this
 // file, and this file to a kernel, by src/gpu/mod.rs.
 
@@ -204,7 +204,7 @@ fn step_limit(value: f32, step: f32) -> f32 {
 
 // Newton–Raphson on r(H, V) from the Peyrot–Goulois guess, the full budget of iterations,
 // each step limited and then halved while it does not reduce |r|.
-fn solve_line(p: LineParams, xf: f32, zf: f32) -> LineOutput {
+fn solve_line(p: LineParams, xf: f32, zf: f32, warm: vec2<f32>) -> LineOutput {
     if !validate(p, xf, zf) {
         var invalid = complete(p, 0.0, 0.0, 0.0, 0u);
         invalid.status = LINE_INVALID_GEOMETRY;
@@ -214,13 +214,21 @@ fn solve_line(p: LineParams, xf: f32, zf: f32) -> LineOutput {
     if slack.found {
         return slack.solution;
     }
-    let guess = initial_guess(p, xf, zf);
+    var guess = warm;
+    if !(warm.x > 0.0 && warm.y > 0.0) {
+        guess = initial_guess(p, xf, zf);
+    }
     var h = guess.x;
     var v = guess.y;
     var current = residual(p, h, v, xf, zf);
-    // Counted, not copied from the budget, so a loop the driver cut short shows.
+    let tolerance = mooring.relative_tolerance * p.length;
+    var met = false;
     var iterations = 0u;
     for (var i = 0u; i < mooring.max_iterations; i++) {
+        if met {
+            break;
+        }
+        met = max(abs(current.r.x), abs(current.r.y)) <= tolerance;
         iterations += 1u;
         let j = current.e.jacobian;
         let rx = current.r.x;
@@ -244,7 +252,7 @@ fn solve_line(p: LineParams, xf: f32, zf: f32) -> LineOutput {
     }
     let res = max(abs(current.r.x), abs(current.r.y));
     var out = complete(p, h, v, res, iterations);
-    if !(res <= mooring.relative_tolerance * p.length) {
+    if !(res <= tolerance) {
         out.status = LINE_NOT_CONVERGED;
     }
     return out;
@@ -252,8 +260,9 @@ fn solve_line(p: LineParams, xf: f32, zf: f32) -> LineOutput {
 
 // Mooring loads on the platform of realisation `realisation` at `pose`: each line pulls its
 // displaced fairlead horizontally toward its anchor with H_F and down with V_F; moments about
-// the displaced PRP. Each line's solution goes to `line_out`.
-fn mooring_loads(realisation: u32, pose: PoseInput) -> WrenchOutput {
+// the displaced PRP. Each line's solution goes to `line_out`; with `warm`, Newton starts from
+// the solution already there.
+fn mooring_loads(realisation: u32, pose: PoseInput, warm: bool) -> WrenchOutput {
     var force = vec3<f32>(0.0);
     var moment = vec3<f32>(0.0);
     for (var i = 0u; i < mooring.lines; i++) {
@@ -261,7 +270,12 @@ fn mooring_loads(realisation: u32, pose: PoseInput) -> WrenchOutput {
         let arm = rotate_body_to_inertial(pose.rotation.xyz, line.fairlead.xyz);
         let span = pose.translation.xyz + arm - line.anchor.xyz;
         let xf = length(span.xy);
-        let sol = solve_line(line.properties, xf, span.z);
+        var start = vec2<f32>(0.0);
+        if warm {
+            let previous = line_out[realisation * mooring.lines + i];
+            start = vec2<f32>(previous.hf, previous.vf);
+        }
+        let sol = solve_line(line.properties, xf, span.z, start);
         // With x_F = 0 the direction is undefined but H_F = 0 there.
         var toward_fairlead = vec3<f32>(0.0);
         if xf > 0.0 {

@@ -5,7 +5,6 @@
 // hydrostatics (hydrostatics.wgsl), OC3's additional loads, gravity and the rigid-body terms
 // (rigid_body.wgsl). Differences from the CPU:
 // - the rotor is never locked (the GPU runs ensembles; free decays run on the CPU);
-// - the mooring's Newton starts cold at every evaluation (catenary.wgsl), the CPU's warm;
 // - time comes twice: `time` (step · τ + remainder, τ = dt/2) for the wave phases, `t` in f32
 //   seconds for the wind record (its error, ulp(t) times the wind's slope, is below 1e-4 m/s).
 // The simulation parameters are binding 12 of the model group (0).
@@ -73,7 +72,7 @@ fn derivative(r: u32, time: Time, t: f32, x: StateGpu, cmd: Commands) -> Derivat
     ev.hub_speed = hub_speed(r, t);
     let input = bem_input(x, cmd, ev.hub_speed);
     ev.rotor = rotor_loads(input);
-    let moored = mooring_loads(r, input.pose);
+    let moored = mooring_loads(r, input.pose, true);
     let line = failed_line(r);
     if line < mooring.lines {
         ev.cause = SIM_CAUSE_MOORING;

@@ -107,15 +107,17 @@ fn catenary_gpu_matches_cpu() {
         for (j, cpu) in out.lines.iter().enumerate() {
             let g = gpu.line(i, j);
             assert_eq!(g.status, LINE_OK, "pose {i} line {j}: {g:?}");
-            let expected_iterations = if cpu.iterations == 0 {
-                0
+            // Closed-form slack ⇔ 0 iterations; else Newton stops one step after meeting
+            // the tolerance, within the budget.
+            let iterations = g.iterations as usize;
+            if cpu.iterations == 0 {
+                assert_eq!(iterations, 0, "pose {i} line {j}: closed-form slack");
             } else {
-                MAX_ITERATIONS
-            };
-            assert_eq!(
-                g.iterations as usize, expected_iterations,
-                "pose {i} line {j}: device loop count (closed-form slack ⇔ 0)"
-            );
+                assert!(
+                    (1..=MAX_ITERATIONS).contains(&iterations),
+                    "pose {i} line {j}: {iterations} Newton iterations"
+                );
+            }
             residual_max = residual_max.max(g.residual);
             let t = cpu.fairlead_tension();
             let e = (g.fairlead_tension() as f64 - t).abs() / t;

@@ -37,8 +37,16 @@ fn load_case(duration: f64, output_dt: f64, seed: u64) -> Scenario {
 /// Both runners on realisations 0..REALISATIONS, every series kept.
 fn both(ctx: &GpuContext, s: &Scenario) -> (Vec<Realisation>, Vec<Realisation>) {
     let indices: Vec<u64> = (0..REALISATIONS).collect();
+    let started = std::time::Instant::now();
     let gpu = run_gpu(ctx, s, &indices, &indices, &GpuSettings::default()).expect("GPU run");
+    let gpu_wall = started.elapsed().as_secs_f64();
+    let started = std::time::Instant::now();
     let cpu = run_cpu(s, &indices, &indices);
+    println!(
+        "{} s × {REALISATIONS}: GPU {gpu_wall:.1} s, CPU {:.1} s wall",
+        s.simulation.duration,
+        started.elapsed().as_secs_f64()
+    );
     for (g, c) in gpu.iter().zip(&cpu) {
         assert_eq!(c.status, Status::Ok, "CPU realisation {}", c.index);
         assert_eq!(g.status, Status::Ok, "GPU realisation {}", g.index);

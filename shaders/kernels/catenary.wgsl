@@ -8,6 +8,6 @@
 @compute @workgroup_size(64)
 fn main(@builtin(global_invocation_id) id: vec3<u32>) {
     if id.x < mooring.realisations {
-        wrench_out[id.x] = mooring_loads(id.x, poses[id.x]);
+        wrench_out[id.x] = mooring_loads(id.x, poses[id.x], false);
     }
 }

@@ -263,7 +263,7 @@ fn rk4_stage(r: u32, s: ptr<function, SimState>) {
     }
 }
 
-@compute @workgroup_size(64)
+@compute @workgroup_size(8)
 fn main(@builtin(global_invocation_id) id: vec3<u32>) {
     let r = id.x;
     if r >= sim.realisations {

@@ -55,7 +55,7 @@ use crate::stats::rainflow::rainflow;
 use crate::stats::running::Running;
 
 /// Invocations per workgroup, `@workgroup_size` of `shaders/kernels/simulate.wgsl`.
-const WORKGROUP_SIZE: u32 = 64;
+const WORKGROUP_SIZE: u32 = 8;
 /// lavapipe's silent cut-off of a shader's loop iterations, with a margin.
 const MAX_LOOP_ITERATIONS: u64 = 65_000;
 /// Steps per dispatch on a hardware GPU: long enough that launches are few, short enough that
