@@ -357,3 +357,67 @@ struct BuoyancyOutput {
     _pad1: u32,
     _pad2: u32,
 }
+
+// The controller's parameters and its torque law's derived constants, f32 (src/gpu/layout.rs
+// `ControllerGpu`, a uniform; src/model/controller.rs `ControllerParams`, `TorqueLaw`).
+// Generator side: rad, s, N m, W.
+struct ControllerGpu {
+    // Speed-filter corner frequency, rad/s.
+    corner_frequency: f32,
+    // Cut-in, region 1½/2 and rated (region 2½/3) generator speeds of the torque law.
+    cut_in_speed: f32,
+    region2_speed: f32,
+    rated_speed: f32,
+    // Region 2 gain K, N m/(rad/s)^2; rated power, W.
+    region2_gain: f32,
+    rated_power: f32,
+    // Torque cap (N m) and rate limit (N m/s).
+    max_torque: f32,
+    max_torque_rate: f32,
+    // Pitch above which the torque law is region 3, rad.
+    region3_min_pitch: f32,
+    // CONTROLLER_CONSTANT_POWER or CONTROLLER_CONSTANT_TORQUE.
+    region3: u32,
+    // Reference speed of the pitch controller, rad/s; gains K_P (s), K_I, theta_K (rad).
+    reference_speed: f32,
+    kp: f32,
+    ki: f32,
+    kk: f32,
+    // Pitch limits (rad) and rate limit (rad/s).
+    min_pitch: f32,
+    max_pitch: f32,
+    max_pitch_rate: f32,
+    // `TorqueLaw`: region 2½ synchronous speed, region 1½ and 2½ slopes, region 2/2½
+    // transition speed, region-3 torque at the reference speed.
+    synchronous_speed: f32,
+    slope15: f32,
+    slope25: f32,
+    transition_speed: f32,
+    rated_torque: f32,
+    _pad0: u32,
+    _pad1: u32,
+}
+
+const CONTROLLER_CONSTANT_POWER: u32 = 0u;
+const CONTROLLER_CONSTANT_TORQUE: u32 = 1u;
+
+// The controller's discrete states (src/model/controller.rs `ControllerState`).
+struct ControllerStateGpu {
+    // Filtered generator speed, rad/s.
+    filtered_speed: f32,
+    // Integral of the speed error, rad.
+    speed_error_integral: f32,
+    // Last pitch (rad) and torque (N m) commands.
+    pitch: f32,
+    torque: f32,
+}
+
+// One call of the standalone controller kernel: the state before, the measured generator
+// speed (rad/s) and the time since the previous call (s).
+struct ControllerInput {
+    state: ControllerStateGpu,
+    generator_speed: f32,
+    dt: f32,
+    _pad0: u32,
+    _pad1: u32,
+}

@@ -307,6 +307,45 @@ fn model_layouts() -> Vec<RustLayout> {
             _pad1,
             _pad2
         }),
+        rust_layout!(ControllerGpu {
+            corner_frequency,
+            cut_in_speed,
+            region2_speed,
+            rated_speed,
+            region2_gain,
+            rated_power,
+            max_torque,
+            max_torque_rate,
+            region3_min_pitch,
+            region3,
+            reference_speed,
+            kp,
+            ki,
+            kk,
+            min_pitch,
+            max_pitch,
+            max_pitch_rate,
+            synchronous_speed,
+            slope15,
+            slope25,
+            transition_speed,
+            rated_torque,
+            _pad0,
+            _pad1
+        }),
+        rust_layout!(ControllerStateGpu {
+            filtered_speed,
+            speed_error_integral,
+            pitch,
+            torque
+        }),
+        rust_layout!(ControllerInput {
+            state,
+            generator_speed,
+            dt,
+            _pad0,
+            _pad1
+        }),
     ]
 }
 
@@ -326,10 +365,16 @@ fn validated(name: &str, source: &str) -> naga::Module {
 /// The standalone kernels as wgpu will compile them parse, validate and have `main`.
 #[test]
 fn model_kernels_validate() {
-    let kernels = [(
-        "kernels/hydrostatics.wgsl",
-        fowt::gpu::hydrostatics_kernel_source(),
-    )];
+    let kernels = [
+        (
+            "kernels/hydrostatics.wgsl",
+            fowt::gpu::hydrostatics_kernel_source(),
+        ),
+        (
+            "kernels/controller.wgsl",
+            fowt::gpu::controller_kernel_source(),
+        ),
+    ];
     for (name, source) in &kernels {
         let module = validated(name, source);
         assert!(
@@ -343,4 +388,5 @@ fn model_kernels_validate() {
 #[test]
 fn model_uniforms_fit() {
     assert_eq!(size_of::<HydrostaticsParams>() % 16, 0);
+    assert_eq!(size_of::<ControllerGpu>() % 16, 0);
 }

@@ -16,9 +16,9 @@ use crate::model::Environment;
 use crate::model::spar::Spar;
 
 /// `@binding` of [`HydrostaticsParams`] in `@group(0)`.
-pub const PARAMS_BINDING: u32 = 9;
+pub const HYDROSTATICS_BINDING: u32 = 9;
 /// `@binding` of the [`SparSectionGpu`] array in `@group(0)`.
-pub const SECTIONS_BINDING: u32 = 10;
+pub const SPAR_SECTIONS_BINDING: u32 = 10;
 
 impl HydrostaticsParams {
     /// ρ g of `env` and the extent of `spar`, with one section per piece between stations.
@@ -83,8 +83,8 @@ impl HydrostaticsKernel {
             ctx,
             0,
             &[
-                entry(PARAMS_BINDING, &params),
-                entry(SECTIONS_BINDING, &sections),
+                entry(HYDROSTATICS_BINDING, &params),
+                entry(SPAR_SECTIONS_BINDING, &sections),
             ],
         );
         Self { kernel, model }

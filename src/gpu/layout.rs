@@ -665,3 +665,119 @@ pub struct BuoyancyOutput {
     /// Padding.
     pub _pad2: u32,
 }
+
+/// The controller's parameters and its torque law's derived constants, f32 (a uniform, 96
+/// bytes), built by [`ControllerGpu::new`](crate::gpu::controller) from
+/// [`ControllerParams`](crate::model::controller::ControllerParams) and its
+/// [`TorqueLaw`](crate::model::controller::TorqueLaw). Generator side: rad, s, N·m, W.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
+pub struct ControllerGpu {
+    /// Corner frequency of the generator-speed filter, rad/s.
+    pub corner_frequency: f32,
+    /// Cut-in generator speed, rad/s.
+    pub cut_in_speed: f32,
+    /// Region 1½ / 2 boundary, rad/s.
+    pub region2_speed: f32,
+    /// Rated generator speed of the torque law, rad/s.
+    pub rated_speed: f32,
+    /// Region 2 gain K, N·m/(rad/s)².
+    pub region2_gain: f32,
+    /// Rated mechanical power, W.
+    pub rated_power: f32,
+    /// Maximum generator torque, N·m.
+    pub max_torque: f32,
+    /// Maximum torque rate, N·m/s.
+    pub max_torque_rate: f32,
+    /// Pitch above which the torque law is region 3, rad.
+    pub region3_min_pitch: f32,
+    /// [`CONTROLLER_CONSTANT_POWER`] or [`CONTROLLER_CONSTANT_TORQUE`].
+    pub region3: u32,
+    /// Reference generator speed of the pitch controller, rad/s.
+    pub reference_speed: f32,
+    /// Proportional gain at zero pitch, s.
+    pub kp: f32,
+    /// Integral gain at zero pitch.
+    pub ki: f32,
+    /// Pitch at which the pitch sensitivity has doubled, rad.
+    pub kk: f32,
+    /// Minimum pitch, rad.
+    pub min_pitch: f32,
+    /// Maximum pitch, rad.
+    pub max_pitch: f32,
+    /// Maximum pitch rate, rad/s.
+    pub max_pitch_rate: f32,
+    /// Synchronous speed of the region 2½ line, rad/s.
+    pub synchronous_speed: f32,
+    /// Slope of region 1½, N·m/(rad/s).
+    pub slope15: f32,
+    /// Slope of region 2½, N·m/(rad/s).
+    pub slope25: f32,
+    /// Region 2 / 2½ transition speed, rad/s.
+    pub transition_speed: f32,
+    /// Region-3 torque at the reference speed, N·m.
+    pub rated_torque: f32,
+    /// Padding.
+    pub _pad0: u32,
+    /// Padding.
+    pub _pad1: u32,
+}
+
+/// [`ControllerGpu::region3`]: `T = P/ω_f` in region 3 (land-based baseline).
+pub const CONTROLLER_CONSTANT_POWER: u32 = 0;
+/// [`ControllerGpu::region3`]: `T = P/ω_ref` in region 3 (OC3-Hywind).
+pub const CONTROLLER_CONSTANT_TORQUE: u32 = 1;
+
+/// The controller's discrete states
+/// ([`ControllerState`](crate::model::controller::ControllerState), f32).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
+pub struct ControllerStateGpu {
+    /// Filtered generator speed, rad/s.
+    pub filtered_speed: f32,
+    /// Integral of the speed error, rad.
+    pub speed_error_integral: f32,
+    /// Last pitch command, rad.
+    pub pitch: f32,
+    /// Last torque command, N·m.
+    pub torque: f32,
+}
+
+impl From<&crate::model::controller::ControllerState> for ControllerStateGpu {
+    fn from(s: &crate::model::controller::ControllerState) -> Self {
+        Self {
+            filtered_speed: s.filtered_speed as f32,
+            speed_error_integral: s.speed_error_integral as f32,
+            pitch: s.pitch as f32,
+            torque: s.torque as f32,
+        }
+    }
+}
+
+impl From<&ControllerStateGpu> for crate::model::controller::ControllerState {
+    fn from(s: &ControllerStateGpu) -> Self {
+        Self {
+            filtered_speed: s.filtered_speed as f64,
+            speed_error_integral: s.speed_error_integral as f64,
+            pitch: s.pitch as f64,
+            torque: s.torque as f64,
+        }
+    }
+}
+
+/// One call of the standalone controller kernel: the state before it, the measured generator
+/// speed and the time since the previous call.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
+pub struct ControllerInput {
+    /// The state before the call.
+    pub state: ControllerStateGpu,
+    /// Measured generator speed, rad/s.
+    pub generator_speed: f32,
+    /// Time since the previous call, s.
+    pub dt: f32,
+    /// Padding.
+    pub _pad0: u32,
+    /// Padding.
+    pub _pad1: u32,
+}

@@ -60,3 +60,18 @@ pub const HYDROSTATICS_KERNEL_WGSL: &str = include_str!("../../shaders/kernels/h
 pub fn hydrostatics_kernel_source() -> String {
     shader_source(&format!("{HYDROSTATICS_WGSL}\n{HYDROSTATICS_KERNEL_WGSL}"))
 }
+
+pub mod controller;
+
+/// `shaders/controller.wgsl`: `controller_step` and its parameters (group 0, binding 11),
+/// without [`COMMON_WGSL`].
+pub const CONTROLLER_WGSL: &str = include_str!("../../shaders/controller.wgsl");
+/// `shaders/kernels/controller.wgsl`: the standalone `controller_step` kernel (I/O in
+/// group 1).
+pub const CONTROLLER_KERNEL_WGSL: &str = include_str!("../../shaders/kernels/controller.wgsl");
+
+/// The complete source of the standalone controller kernel: [`COMMON_WGSL`],
+/// [`CONTROLLER_WGSL`], [`CONTROLLER_KERNEL_WGSL`].
+pub fn controller_kernel_source() -> String {
+    shader_source(&format!("{CONTROLLER_WGSL}\n{CONTROLLER_KERNEL_WGSL}"))
+}
