@@ -128,5 +128,5 @@ pub const CONTROLLER_KERNEL_WGSL: &str = include_str!("../../shaders/kernels/con
 /// The complete source of the standalone controller kernel: [`COMMON_WGSL`],
 /// [`CONTROLLER_WGSL`], [`CONTROLLER_KERNEL_WGSL`].
 pub fn controller_kernel_source() -> String {
-    shader_source(&format!("{CONTROLLER_WGSL}\n{CONTROLLER_KERNEL_WGSL}"))
+    shader_source(&[CONTROLLER_WGSL, CONTROLLER_KERNEL_WGSL])
 }
