@@ -421,3 +421,20 @@ struct ControllerInput {
     _pad0: u32,
     _pad1: u32,
 }
+
+// Where one realisation's hub-height wind record lies in `wind_samples`
+// (src/gpu/layout.rs `WindGpu`; src/model/wind.rs `WindSeries`).
+struct WindGpu {
+    // Index of its first sample and the number of samples (the period, in samples; >= 1).
+    first_sample: u32,
+    samples: u32,
+    // 1/dt of the record, 1/s (rounded once from f64).
+    inverse_dt: f32,
+    _pad0: u32,
+}
+
+// One query of the standalone wind kernel: the speed of `realisation` at t (s).
+struct WindQuery {
+    realisation: u32,
+    t: f32,
+}

@@ -346,6 +346,13 @@ fn model_layouts() -> Vec<RustLayout> {
             _pad0,
             _pad1
         }),
+        rust_layout!(WindGpu {
+            first_sample,
+            samples,
+            inverse_dt,
+            _pad0
+        }),
+        rust_layout!(WindQuery { realisation, t }),
     ]
 }
 
@@ -374,6 +381,7 @@ fn model_kernels_validate() {
             "kernels/controller.wgsl",
             fowt::gpu::controller_kernel_source(),
         ),
+        ("kernels/wind.wgsl", fowt::gpu::wind_kernel_source()),
     ];
     for (name, source) in &kernels {
         let module = validated(name, source);
@@ -389,4 +397,92 @@ fn model_kernels_validate() {
 fn model_uniforms_fit() {
     assert_eq!(size_of::<HydrostaticsParams>() % 16, 0);
     assert_eq!(size_of::<ControllerGpu>() % 16, 0);
+}
+
+/// The model files the fused kernel will concatenate after common.wgsl.
+fn model_sources() -> String {
+    use fowt::gpu::{CONTROLLER_WGSL, HYDROSTATICS_WGSL, WIND_WGSL};
+    shader_source(&format!(
+        "{HYDROSTATICS_WGSL}\n{CONTROLLER_WGSL}\n{WIND_WGSL}"
+    ))
+}
+
+/// Names a WGSL module declares at module scope: structs, constants, variables, functions.
+fn global_names(source: &str) -> std::collections::BTreeSet<String> {
+    let m = naga::front::wgsl::parse_str(source)
+        .unwrap_or_else(|e| panic!("{}", e.emit_to_string(source)));
+    let types = m.types.iter().filter_map(|(_, t)| t.name.clone());
+    let constants = m.constants.iter().filter_map(|(_, c)| c.name.clone());
+    let globals = m
+        .global_variables
+        .iter()
+        .filter_map(|(_, g)| g.name.clone());
+    let functions = m.functions.iter().filter_map(|(_, f)| f.name.clone());
+    types
+        .chain(constants)
+        .chain(globals)
+        .chain(functions)
+        .collect()
+}
+
+/// The three model files validate together (one module, as in the fused kernel), and none of
+/// their names is declared by the other kernels beyond what they share from common.wgsl.
+#[test]
+fn model_files_compose_without_clashes() {
+    let models = model_sources();
+    validated("hydrostatics + controller + wind", &models);
+    let common = global_names(COMMON_WGSL);
+    let ours: Vec<String> = global_names(&models).difference(&common).cloned().collect();
+    let others = [
+        ("catenary", shader_source(CATENARY_WGSL)),
+        ("morison", fowt::gpu::morison::morison_source()),
+        ("bem", fowt::gpu::bem_source()),
+    ];
+    for (kernel, source) in &others {
+        let theirs = global_names(source);
+        let clashes: Vec<&String> = ours.iter().filter(|n| theirs.contains(*n)).collect();
+        assert!(clashes.is_empty(), "{kernel} also declares {clashes:?}");
+    }
+}
+
+/// The model data sit at the bindings the host code binds them to.
+#[test]
+fn model_bindings_are_the_agreed_ones() {
+    use fowt::gpu::{controller, hydrostatics, wind};
+    let source = model_sources();
+    let module = naga::front::wgsl::parse_str(&source).expect("model files parse");
+    let mut found: Vec<(String, u32, u32)> = module
+        .global_variables
+        .iter()
+        .filter_map(|(_, g)| {
+            let b = g.binding.as_ref()?;
+            Some((g.name.clone()?, b.group, b.binding))
+        })
+        .collect();
+    found.sort();
+    let mut expected = vec![
+        ("controller".to_string(), 0, controller::CONTROLLER_BINDING),
+        (
+            "hydrostatics".to_string(),
+            0,
+            hydrostatics::HYDROSTATICS_BINDING,
+        ),
+        (
+            "spar_sections".to_string(),
+            0,
+            hydrostatics::SPAR_SECTIONS_BINDING,
+        ),
+        (
+            "wind_samples".to_string(),
+            wind::ENVIRONMENT_GROUP,
+            wind::WIND_SAMPLES_BINDING,
+        ),
+        (
+            "winds".to_string(),
+            wind::ENVIRONMENT_GROUP,
+            wind::WINDS_BINDING,
+        ),
+    ];
+    expected.sort();
+    assert_eq!(found, expected);
 }

@@ -781,3 +781,29 @@ pub struct ControllerInput {
     /// Padding.
     pub _pad1: u32,
 }
+
+/// Where one realisation's hub-height wind record lies in the concatenated samples, built by
+/// [`WindTables::new`](crate::gpu::wind::WindTables::new) from a
+/// [`WindSeries`](crate::model::wind::WindSeries).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
+pub struct WindGpu {
+    /// Index of the record's first sample.
+    pub first_sample: u32,
+    /// Samples in the record (its period in samples; ≥ 1, 1 for a steady wind).
+    pub samples: u32,
+    /// 1/dt of the record, 1/s, rounded once from f64.
+    pub inverse_dt: f32,
+    /// Padding.
+    pub _pad0: u32,
+}
+
+/// One query of the standalone wind kernel: the hub-height speed of `realisation` at `t`.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
+pub struct WindQuery {
+    /// Index of the realisation's [`WindGpu`].
+    pub realisation: u32,
+    /// Time, s.
+    pub t: f32,
+}

@@ -75,3 +75,17 @@ pub const CONTROLLER_KERNEL_WGSL: &str = include_str!("../../shaders/kernels/con
 pub fn controller_kernel_source() -> String {
     shader_source(&format!("{CONTROLLER_WGSL}\n{CONTROLLER_KERNEL_WGSL}"))
 }
+
+pub mod wind;
+
+/// `shaders/wind.wgsl`: `hub_speed` and its per-realisation records (group 2, bindings 2–3),
+/// without [`COMMON_WGSL`].
+pub const WIND_WGSL: &str = include_str!("../../shaders/wind.wgsl");
+/// `shaders/kernels/wind.wgsl`: the standalone `hub_speed` kernel (I/O in group 1).
+pub const WIND_KERNEL_WGSL: &str = include_str!("../../shaders/kernels/wind.wgsl");
+
+/// The complete source of the standalone wind kernel: [`COMMON_WGSL`], [`WIND_WGSL`],
+/// [`WIND_KERNEL_WGSL`].
+pub fn wind_kernel_source() -> String {
+    shader_source(&format!("{WIND_WGSL}\n{WIND_KERNEL_WGSL}"))
+}
