@@ -12,9 +12,9 @@
 //   10-point Gauss–Legendre on each piece, as the CPU does. The nodes are used in symmetric
 //   pairs θ = π/2 ± πx/2, which share sin θ and the weight: `HS_BAND_NODES` holds
 //   (sin(πx/2), (π/2) w cos(πx/2)) for the five positive nodes x, computed in f64.
-// Differences from the CPU, for f32: the unit vector across the tilt is formed from
-// (−e_xy e_z, |e_xy|)/|e_xy| instead of (ẑ − e e_z)/|e_xy|, whose z component 1 − e_z²
-// would lose ulp(1)/α² at a small tilt α; the centre's arm from the PRP is summed before the
+// Differences from the CPU, for f32: the unit vector across the tilt is formed as
+// (−e_xy e_z/|e_xy|, |e_xy|), equal to (ẑ − e e_z)/|e_xy|, whose z component (1 − e_z²)/|e_xy|
+// would keep only ulp(1)/α² relative at a small tilt α; the centre's arm from the PRP is summed before the
 // translation is added, so the moment does not inherit the rounding of |translation|.
 // Loop trip counts are bounded by the section count: 2 × sections for the two edge roots,
 // 3 × sections for the submerged moments and 5 × sections for the band.

@@ -610,7 +610,7 @@ mod tests {
 // shaders/hydrostatics.wgsl, controller.wgsl, wind.wgsl) ----
 
 /// The spar's hydrostatic constants (a uniform, 16 bytes), built by
-/// [`HydrostaticsParams::new`](crate::gpu::hydrostatics).
+/// [`HydrostaticsParams::new`] (src/gpu/hydrostatics.rs).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
 pub struct HydrostaticsParams {
@@ -667,7 +667,7 @@ pub struct BuoyancyOutput {
 }
 
 /// The controller's parameters and its torque law's derived constants, f32 (a uniform, 96
-/// bytes), built by [`ControllerGpu::new`](crate::gpu::controller) from
+/// bytes), built by [`ControllerGpu::new`] (src/gpu/controller.rs) from
 /// [`ControllerParams`](crate::model::controller::ControllerParams) and its
 /// [`TorqueLaw`](crate::model::controller::TorqueLaw). Generator side: rad, s, N·m, W.
 #[repr(C)]
