@@ -790,7 +790,7 @@ pub struct TurningMeta {
 // shaders/hydrostatics.wgsl, controller.wgsl, wind.wgsl) ----
 
 /// The spar's hydrostatic constants (a uniform, 16 bytes), built by
-/// [`HydrostaticsParams::new`](crate::gpu::hydrostatics).
+/// [`HydrostaticsParams::new`] (src/gpu/hydrostatics.rs).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
 pub struct HydrostaticsParams {
@@ -847,7 +847,7 @@ pub struct BuoyancyOutput {
 }
 
 /// The controller's parameters and its torque law's derived constants, f32 (a uniform, 96
-/// bytes), built by [`ControllerGpu::new`](crate::gpu::controller) from
+/// bytes), built by [`ControllerGpu::new`] (src/gpu/controller.rs) from
 /// [`ControllerParams`](crate::model::controller::ControllerParams) and its
 /// [`TorqueLaw`](crate::model::controller::TorqueLaw). Generator side: rad, s, N·m, W.
 #[repr(C)]
@@ -960,4 +960,30 @@ pub struct ControllerInput {
     pub _pad0: u32,
     /// Padding.
     pub _pad1: u32,
+}
+
+/// Where one realisation's hub-height wind record lies in the concatenated samples, built by
+/// [`WindTables::new`](crate::gpu::wind::WindTables::new) from a
+/// [`WindSeries`](crate::model::wind::WindSeries).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
+pub struct WindGpu {
+    /// Index of the record's first sample.
+    pub first_sample: u32,
+    /// Samples in the record (its period in samples; ≥ 1, 1 for a steady wind).
+    pub samples: u32,
+    /// 1/dt of the record, 1/s, rounded once from f64.
+    pub inverse_dt: f32,
+    /// Padding.
+    pub _pad0: u32,
+}
+
+/// One query of the standalone wind kernel: the hub-height speed of `realisation` at `t`.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
+pub struct WindQuery {
+    /// Index of the realisation's [`WindGpu`].
+    pub realisation: u32,
+    /// Time, s.
+    pub t: f32,
 }
