@@ -12,7 +12,7 @@
 use fowt::channels::channels;
 use fowt::ensemble::run_cpu;
 use fowt::gpu::GpuContext;
-use fowt::gpu::simulation::{GpuSettings, TURNING_CAPACITY, memory_per_realisation, run_gpu};
+use fowt::gpu::simulation::{GpuSettings, Simulator, TURNING_CAPACITY, memory_per_realisation};
 use fowt::scenario::{self, Scenario};
 use std::path::Path;
 use std::time::Instant;
@@ -74,6 +74,7 @@ fn main() {
     if let Some(ctx) = &ctx {
         println!("adapter: {}", ctx.adapter);
     }
+    let simulator = ctx.as_ref().map(Simulator::new);
     println!("threads: {}", rayon::current_num_threads());
     for &n in &sizes {
         let indices: Vec<u64> = (0..n).collect();
@@ -91,9 +92,11 @@ fn main() {
                     std::hint::black_box(run_cpu(&s, &indices, &[]));
                 }
                 "gpu" => {
-                    let ctx = ctx.as_ref().expect("context");
+                    let simulator = simulator.as_ref().expect("simulator");
                     std::hint::black_box(
-                        run_gpu(ctx, &s, &indices, &[], &GpuSettings::default()).expect("GPU run"),
+                        simulator
+                            .run(&s, &indices, &[], &GpuSettings::default())
+                            .expect("GPU run"),
                     );
                 }
                 other => panic!("FOWT_BENCH_BACKENDS: unknown backend {other}"),

@@ -4,9 +4,8 @@
 // Buhl's high-induction correction, Ning's bracketing over the three regions, Brent 1973 ch. 4
 // in the `zbrent` form of Numerical Recipes §9.3, the model paper's eq. 1–2 and 6–7 for the
 // element loads and the relative wind), with these differences:
-// - cold start only (Ning's bracketing for every element); the CPU's warm start is not used;
-// - Brent runs the full budget `bem.brent_iterations` on every lane: a converged lane idles
-//   through the remaining iterations (the CPU leaves the loop, which gives the same state);
+// - the warm start (`warm_inflow_angle`) reads the previous inflow angles from `bem_phi`,
+//   which the simulation kernel keeps per realisation; the standalone kernel starts cold;
 // - sign tests f(a)·f(b) ≤ 0 are made on signs, since the f32 product of two small residuals
 //   can underflow to 0 and fake a sign change;
 // - Brent's tolerance is 2 ε₃₂ |b| + tol/2 with ε₃₂ = 2⁻²³ and the f32 tolerance of
@@ -20,6 +19,9 @@
 
 @group(0) @binding(0) var<uniform> bem: BemParams;
 @group(0) @binding(1) var<storage, read> elements: array<BladeElementGpu>;
+// Each element's latest inflow angle, blades × elements per realisation: the warm start of
+// the next solve (zero, outside the windmill region, starts cold).
+@group(1) @binding(9) var<storage, read_write> bem_phi: array<f32>;
 
 const FRAC_PI_2: f32 = 1.57079632679490;
 const FRAC_PI_4: f32 = 0.78539816339745;
@@ -221,8 +223,8 @@ fn same_sign(fx: f32, fy: f32) -> bool {
     return sign(fx) * sign(fy) > 0.0;
 }
 
-// Brent's root finder on a bracket with f(a)·f(b) ≤ 0, the full budget of iterations on every
-// lane; a converged lane (|c − b|/2 ≤ tol or f(b) = 0) idles, keeping (a, b, c).
+// Brent's root finder on a bracket with f(a)·f(b) ≤ 0, at most the budget of iterations; it
+// stops when |c − b|/2 ≤ tol or f(b) = 0, as the CPU's does.
 fn brent(s: Section, start_a: Sample, start_b: Sample) -> Root {
     var a = start_a;
     var b = start_b;
@@ -233,10 +235,6 @@ fn brent(s: Section, start_a: Sample, start_b: Sample) -> Root {
     // Counted, not copied from the budget, so a loop the driver cut short shows.
     var iterations = 0u;
     for (var it = 0u; it < bem.brent_iterations; it++) {
-        iterations += 1u;
-        if converged {
-            continue;
-        }
         if same_sign(b.f, c.f) {
             c = a;
             d = b.x - a.x;
@@ -251,8 +249,9 @@ fn brent(s: Section, start_a: Sample, start_b: Sample) -> Root {
         let xm = 0.5 * (c.x - b.x);
         if abs(xm) <= tol || b.f == 0.0 {
             converged = true;
-            continue;
+            break;
         }
+        iterations += 1u;
         if abs(e) >= tol && abs(a.f) > abs(b.f) {
             // Inverse quadratic interpolation, or the secant step when only two points differ.
             let sr = b.f / a.f;
@@ -328,8 +327,44 @@ fn solve_inflow_angle(s: Section) -> Root {
     return Root(ends[best], FRAC_PI_2, values[best].at, 0u, false);
 }
 
-// One element's solution for relative wind (vx, vy) at collective pitch `pitch`.
-fn solve_element(element: BladeElementGpu, pitch: f32, vx: f32, vy: f32) -> ElementOutput {
+// Half-widths of the brackets tried around the previous inflow angle, rad
+// (src/model/bem.rs `WARM_HALF_WIDTHS`).
+const WARM_HALF_WIDTHS = array<f32, 3>(0.01, 0.05, 0.25);
+
+struct WarmRoot {
+    root: Root,
+    found: bool,
+}
+
+// The root in the windmill region (0, π/2] next to the previous reflected angle `phi0`
+// (`warm_inflow_angle`), not found when `phi0` is outside that region or no bracket around it
+// shows a sign change.
+fn warm_inflow_angle(s: Section, phi0: f32) -> WarmRoot {
+    var out: WarmRoot;
+    if !(phi0 >= PHI_EPSILON && phi0 <= FRAC_PI_2) {
+        return out;
+    }
+    let centre = sample(s, phi0);
+    // Search first on the side the sign of R(φ₀) points to (speed only, as on the CPU).
+    let first = select(1.0, -1.0, centre.f > 0.0);
+    for (var k = 0u; k < 3u; k++) {
+        for (var j = 0u; j < 2u; j++) {
+            let side = select(-first, first, j == 0u);
+            let end = sample(s, clamp(phi0 + side * WARM_HALF_WIDTHS[k], PHI_EPSILON, FRAC_PI_2));
+            if !same_sign(centre.f, end.f) {
+                out.root = brent(s, end, centre);
+                out.found = true;
+                return out;
+            }
+        }
+    }
+    return out;
+}
+
+// One element's solution for relative wind (vx, vy) at collective pitch `pitch`, warm-started
+// from the previous physical inflow angle `previous` when `warm` (Ning's bracketing when that
+// finds no root, as on the CPU).
+fn solve_element(element: BladeElementGpu, pitch: f32, vx: f32, vy: f32, previous: f32, warm: bool) -> ElementOutput {
     let theta = element.twist + pitch;
     var phi: f32;
     var at: Induction;
@@ -345,7 +380,14 @@ fn solve_element(element: BladeElementGpu, pitch: f32, vx: f32, vy: f32) -> Elem
         out.converged = 1u;
     } else {
         let s = section_new(element, theta, vx, vy);
-        let root = solve_inflow_angle(s);
+        var start: WarmRoot;
+        if warm {
+            start = warm_inflow_angle(s, physical_phi(s, previous));
+        }
+        var root = start.root;
+        if !start.found {
+            root = solve_inflow_angle(s);
+        }
         phi = physical_phi(s, root.phi);
         at = root.at;
         out.phi_bracket = root.bracket;
@@ -401,9 +443,9 @@ fn blade_axes_of(input: BemInput, blade: u32) -> BladeAxes {
 }
 
 // Element `i` of the blade with `axes`: it sees the wind at its own inertial height minus its
-// velocity from platform motion and rotor rotation. Returns its solution; its force over the
-// element, body axes, is `element_force`.
-fn element_load(input: BemInput, frame: RotorFrame, axes: BladeAxes, i: u32) -> ElementOutput {
+// velocity from platform motion and rotor rotation. Returns its solution (warm-started from
+// `previous` when `warm`); its force over the element, body axes, is `element_force`.
+fn element_load(input: BemInput, frame: RotorFrame, axes: BladeAxes, i: u32, previous: f32, warm: bool) -> ElementOutput {
     let element = elements[i];
     let arm = frame.rot * (bem.apex.xyz + axes.span * element.r);
     let z = input.pose.translation.z + arm.z;
@@ -413,7 +455,7 @@ fn element_load(input: BemInput, frame: RotorFrame, axes: BladeAxes, i: u32) -> 
     let v_rel = frame.to_body * (wind - point_velocity) - spin * element.r;
     let vx = dot(v_rel, axes.normal);
     let vy = -dot(v_rel, axes.tangential);
-    return solve_element(element, input.rotor.pitch, vx, vy);
+    return solve_element(element, input.rotor.pitch, vx, vy, previous, warm);
 }
 
 fn element_force(axes: BladeAxes, sol: ElementOutput, dr: f32) -> vec3<f32> {
@@ -428,9 +470,11 @@ struct RotorLoads {
     root_tangential: f32,
 }
 
-// Aerodynamic loads of the rotor of one realisation: the element forces summed into thrust
-// and torque about x_s and into the wrench about the displaced PRP in inertial axes.
-fn rotor_loads(input: BemInput) -> RotorLoads {
+// Aerodynamic loads of the rotor of realisation `r`: the element forces summed into thrust
+// and torque about x_s and into the wrench about the displaced PRP in inertial axes. Each
+// element's inflow angle goes to `bem_phi`; with `warm`, the solve starts from the one there
+// (`RotorLoads`' warm start on the CPU).
+fn rotor_loads(input: BemInput, r: u32, warm: bool) -> RotorLoads {
     let frame = rotor_frame(input);
     var force = vec3<f32>(0.0);
     var moment = vec3<f32>(0.0);
@@ -441,7 +485,9 @@ fn rotor_loads(input: BemInput) -> RotorLoads {
     for (var blade = 0u; blade < bem.blades; blade++) {
         let axes = blade_axes_of(input, blade);
         for (var i = 0u; i < bem.elements; i++) {
-            let sol = element_load(input, frame, axes, i);
+            let slot = (r * bem.blades + blade) * bem.elements + i;
+            let sol = element_load(input, frame, axes, i, bem_phi[slot], warm);
+            bem_phi[slot] = sol.phi;
             let element = elements[i];
             let f = element_force(axes, sol, element.dr);
             let p = bem.apex.xyz + axes.span * element.r;

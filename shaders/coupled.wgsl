@@ -71,7 +71,7 @@ fn derivative(r: u32, time: Time, t: f32, x: StateGpu, cmd: Commands) -> Derivat
     let omega = x.omega.xyz;
     ev.hub_speed = hub_speed(r, t);
     let input = bem_input(x, cmd, ev.hub_speed);
-    ev.rotor = rotor_loads(input);
+    ev.rotor = rotor_loads(input, r, true);
     let moored = mooring_loads(r, input.pose, true);
     let line = failed_line(r);
     if line < mooring.lines {

@@ -234,13 +234,24 @@ fn the_union_of_shards_is_the_unsharded_run_bit_for_bit() {
     use fowt::ensemble::runner::{self, Shard, concat_sorted};
     let s = turbulent();
     let whole = scratch("whole");
-    let file = runner::run(&s, &plan(&whole, Shard::all(), false), &Backend::Cpu, &mut |_| {}).unwrap();
+    let file = runner::run(
+        &s,
+        &plan(&whole, Shard::all(), false),
+        &Backend::Cpu,
+        &mut |_| {},
+    )
+    .unwrap();
     let reference = fowt::output::read_parquet(&file).unwrap().0;
     let sharded = scratch("sharded");
     let parts: Vec<_> = (1..=3)
         .map(|k| {
             let shard = Shard::parse(&format!("{k}/3")).unwrap();
-            let f = runner::run(&s, &plan(&sharded, shard, false), &Backend::Cpu, &mut |_| {});
+            let f = runner::run(
+                &s,
+                &plan(&sharded, shard, false),
+                &Backend::Cpu,
+                &mut |_| {},
+            );
             fowt::output::read_parquet(&f.unwrap()).unwrap().0
         })
         .collect();

@@ -335,21 +335,6 @@ fn params_fits_a_uniform() {
     assert_eq!(size_of::<Params>() % 16, 0);
 }
 
-/// The catenary kernel as wgpu will compile it parses and passes naga's validator.
-#[test]
-fn catenary_kernel_validates() {
-    let source = catenary_source();
-    let module = naga::front::wgsl::parse_str(&source)
-        .unwrap_or_else(|e| panic!("{}", e.emit_to_string(&source)));
-    naga::valid::Validator::new(
-        naga::valid::ValidationFlags::all(),
-        naga::valid::Capabilities::empty(),
-    )
-    .validate(&module)
-    .unwrap_or_else(|e| panic!("catenary.wgsl invalid: {e:?}"));
-    assert!(module.entry_points.iter().any(|e| e.name == "main"));
-}
-
 // ---- Hydrostatics, controller and wind (src/gpu/hydrostatics.rs, controller.rs, wind.rs) ----
 
 /// The structs of the hydrostatics, controller and wind ports, chained onto
@@ -443,29 +428,6 @@ fn validated(name: &str, source: &str) -> naga::Module {
     module
 }
 
-/// The standalone kernels as wgpu will compile them parse, validate and have `main`.
-#[test]
-fn model_kernels_validate() {
-    let kernels = [
-        (
-            "kernels/hydrostatics.wgsl",
-            fowt::gpu::hydrostatics_kernel_source(),
-        ),
-        (
-            "kernels/controller.wgsl",
-            fowt::gpu::controller_kernel_source(),
-        ),
-        ("kernels/wind.wgsl", fowt::gpu::wind_kernel_source()),
-    ];
-    for (name, source) in &kernels {
-        let module = validated(name, source);
-        assert!(
-            module.entry_points.iter().any(|e| e.name == "main"),
-            "{name}"
-        );
-    }
-}
-
 /// The uniforms of the model ports have sizes that are multiples of 16 bytes.
 #[test]
 fn model_uniforms_fit() {
@@ -473,49 +435,31 @@ fn model_uniforms_fit() {
     assert_eq!(size_of::<ControllerGpu>() % 16, 0);
 }
 
-/// The model files the fused kernel will concatenate after common.wgsl.
+/// The three model files of the helper ports, after common.wgsl.
 fn model_sources() -> String {
     use fowt::gpu::{CONTROLLER_WGSL, HYDROSTATICS_WGSL, WIND_WGSL};
-    shader_source(&format!(
-        "{HYDROSTATICS_WGSL}\n{CONTROLLER_WGSL}\n{WIND_WGSL}"
-    ))
+    fowt::gpu::shader_source(&[HYDROSTATICS_WGSL, CONTROLLER_WGSL, WIND_WGSL])
 }
 
-/// Names a WGSL module declares at module scope: structs, constants, variables, functions.
-fn global_names(source: &str) -> std::collections::BTreeSet<String> {
-    let m = naga::front::wgsl::parse_str(source)
-        .unwrap_or_else(|e| panic!("{}", e.emit_to_string(source)));
-    let types = m.types.iter().filter_map(|(_, t)| t.name.clone());
-    let constants = m.constants.iter().filter_map(|(_, c)| c.name.clone());
-    let globals = m
-        .global_variables
-        .iter()
-        .filter_map(|(_, g)| g.name.clone());
-    let functions = m.functions.iter().filter_map(|(_, f)| f.name.clone());
-    types
-        .chain(constants)
-        .chain(globals)
-        .chain(functions)
-        .collect()
-}
-
-/// The three model files validate together (one module, as in the fused kernel), and none of
-/// their names is declared by the other kernels beyond what they share from common.wgsl.
+/// Every kernel as wgpu will compile it parses and validates: the simulation kernel joins
+/// every model file into one module, so a name two model files both declare fails here.
 #[test]
-fn model_files_compose_without_clashes() {
-    let models = model_sources();
-    validated("hydrostatics + controller + wind", &models);
-    let common = global_names(COMMON_WGSL);
-    let ours: Vec<String> = global_names(&models).difference(&common).cloned().collect();
-    let others = [
-        ("catenary", shader_source(CATENARY_WGSL)),
-        ("morison", fowt::gpu::morison::morison_source()),
+fn every_kernel_validates() {
+    let kernels = [
+        ("simulate", fowt::gpu::simulation_source()),
+        ("catenary", catenary_source()),
+        ("morison", fowt::gpu::morison_source()),
         ("bem", fowt::gpu::bem_source()),
+        ("hydrostatics", fowt::gpu::hydrostatics_kernel_source()),
+        ("controller", fowt::gpu::controller_kernel_source()),
+        ("wind", fowt::gpu::wind_kernel_source()),
     ];
-    for (kernel, source) in &others {
-        let theirs = global_names(source);
-        let clashes: Vec<&String> = ours.iter().filter(|n| theirs.contains(*n)).collect();
-        assert!(clashes.is_empty(), "{kernel} also declares {clashes:?}");
+    for (name, source) in &kernels {
+        let module = validated(name, source);
+        assert!(
+            module.entry_points.iter().any(|e| e.name == "main"),
+            "{name}"
+        );
     }
 }
 

@@ -203,10 +203,9 @@ fn bem_gpu_matches_cpu() {
         rotor_loads(rotor, air_density, &s.inflow, &motion, &s.rotor, &mut cpu);
         let g = &gpu.rotors[i];
         assert_eq!(g.not_converged, 0, "realisation {i}: {g:?}");
-        assert_eq!(
-            g.iterations as usize,
-            g.solved as usize * BRENT_ITERATIONS,
-            "realisation {i}: device loop count (full Brent budget per solved element)"
+        assert!(
+            g.iterations as usize <= g.solved as usize * BRENT_ITERATIONS,
+            "realisation {i}: device loop count within the Brent budget of the solved elements"
         );
         assert!(g.solved as usize <= per_rotor);
         let scale = scales(rotor, &s.rotor, &cpu);

@@ -14,7 +14,7 @@ use common::{RuntimeDir, context, seed};
 use fowt::channels::channels;
 use fowt::cpu::Status;
 use fowt::ensemble::run_cpu;
-use fowt::gpu::simulation::{GpuSettings, run_gpu};
+use fowt::gpu::simulation::{GpuSettings, Simulator};
 use fowt::scenario;
 use std::path::Path;
 
@@ -36,14 +36,19 @@ fn per_realisation_statistics_match_the_cpu_within_one_percent() {
     let s = scenario::load(Path::new("scenarios/oc3_hywind.toml"), &sets).expect("load case");
     let indices: Vec<u64> = (0..REALISATIONS).collect();
     let started = std::time::Instant::now();
-    let gpu = run_gpu(&ctx, &s, &indices, &[], &GpuSettings::default()).expect("GPU run");
+    let gpu = Simulator::new(&ctx)
+        .run(&s, &indices, &[], &GpuSettings::default())
+        .expect("GPU run");
     println!("GPU {:.1} s", started.elapsed().as_secs_f64());
     let started = std::time::Instant::now();
     let cpu = run_cpu(&s, &indices, &[]);
     println!("CPU {:.1} s", started.elapsed().as_secs_f64());
     let chans = channels(s.mooring.lines.len());
     for name in ["PtfmSurge", "PtfmPitch", "RotThrust", "FAIRTEN1"] {
-        let c = chans.iter().position(|ch| ch.name == name).expect("channel");
+        let c = chans
+            .iter()
+            .position(|ch| ch.name == name)
+            .expect("channel");
         let (mut mean_error, mut std_error): (f64, f64) = (0.0, 0.0);
         for (g, r) in gpu.iter().zip(&cpu) {
             assert_eq!(r.status, Status::Ok, "CPU realisation {}", r.index);
@@ -53,7 +58,9 @@ fn per_realisation_statistics_match_the_cpu_within_one_percent() {
             mean_error = mean_error.max((a.mean - b.mean).abs() / b.mean.abs());
             std_error = std_error.max((a.std() - b.std()).abs() / b.std());
         }
-        println!("{name}: max relative error of the mean {mean_error:.2e}, of the std {std_error:.2e}");
+        println!(
+            "{name}: max relative error of the mean {mean_error:.2e}, of the std {std_error:.2e}"
+        );
         assert!(mean_error <= 0.01, "{name} mean: {mean_error:e}");
         assert!(std_error <= 0.01, "{name} std: {std_error:e}");
     }

@@ -11,8 +11,7 @@ use common::{RuntimeDir, context, seed};
 use fowt::channels::PLATFORM_DOFS;
 use fowt::cpu::{Record, Status};
 use fowt::ensemble::{Realisation, run_cpu};
-use fowt::gpu::GpuContext;
-use fowt::gpu::simulation::{GpuSettings, run_gpu};
+use fowt::gpu::simulation::{GpuSettings, Simulator};
 use fowt::scenario::{self, Scenario};
 use std::path::Path;
 
@@ -35,10 +34,12 @@ fn load_case(duration: f64, output_dt: f64, seed: u64) -> Scenario {
 }
 
 /// Both runners on realisations 0..REALISATIONS, every series kept.
-fn both(ctx: &GpuContext, s: &Scenario) -> (Vec<Realisation>, Vec<Realisation>) {
+fn both(sim: &Simulator, s: &Scenario) -> (Vec<Realisation>, Vec<Realisation>) {
     let indices: Vec<u64> = (0..REALISATIONS).collect();
     let started = std::time::Instant::now();
-    let gpu = run_gpu(ctx, s, &indices, &indices, &GpuSettings::default()).expect("GPU run");
+    let gpu = sim
+        .run(s, &indices, &indices, &GpuSettings::default())
+        .expect("GPU run");
     let gpu_wall = started.elapsed().as_secs_f64();
     let started = std::time::Instant::now();
     let cpu = run_cpu(s, &indices, &indices);
@@ -66,9 +67,9 @@ fn series<'a>(r: &'a Realisation, channel: &str) -> &'a [f64] {
 /// f32 rounding of the value itself (4 ulp of the largest |value|): the step's change is
 /// the RK4 combination of four derivative evaluations whose load models agree with the CPU
 /// to ≤ 3e-5 (tests/gpu_parity_*.rs), so 1e-3 leaves a factor of 30 for the coupling.
-fn one_step(ctx: &GpuContext, seed: u64) {
+fn one_step(sim: &Simulator, seed: u64) {
     let s = load_case(0.05, 0.05, seed);
-    let (gpu, cpu) = both(ctx, &s);
+    let (gpu, cpu) = both(sim, &s);
     let channels = PLATFORM_DOFS
         .iter()
         .chain(&["PtfmTVxt", "PtfmTVyt", "PtfmTVzt", "RotSpeed"]);
@@ -98,9 +99,9 @@ fn one_step(ctx: &GpuContext, seed: u64) {
 /// of that DOF's range over the realisation (issue 4's item 2). From rest the platform
 /// surges ~10 m and pitches ~5° in the first minute, so the range is the scale of the motion
 /// and the bound says the trajectories lie on top of each other.
-fn trajectories(ctx: &GpuContext, seed: u64) {
+fn trajectories(sim: &Simulator, seed: u64) {
     let s = load_case(60.0, 0.1, seed);
-    let (gpu, cpu) = both(ctx, &s);
+    let (gpu, cpu) = both(sim, &s);
     for channel in PLATFORM_DOFS {
         let mut worst: f64 = 0.0;
         for (g, c) in gpu.iter().zip(&cpu) {
@@ -127,6 +128,7 @@ fn one_step_and_sixty_second_trajectories_match_the_cpu() {
     let Some(ctx) = context() else { return };
     let seed = seed();
     println!("seed {seed} (FOWT_PARITY_SEED={seed} repeats this run)");
-    one_step(&ctx, seed);
-    trajectories(&ctx, seed);
+    let sim = Simulator::new(&ctx);
+    one_step(&sim, seed);
+    trajectories(&sim, seed);
 }

@@ -103,8 +103,14 @@ fn shipped_studies_report_the_same_numbers_on_cpu_and_gpu() {
     }
     let minute = "simulation.duration=60";
     let cases = [
-        ("scenarios/dlc16_extremes.toml", vec![minute, "ensemble.realisations=6"]),
-        ("scenarios/fatigue_scatter.toml", vec![minute, "ensemble.seeds_per_bin=1"]),
+        (
+            "scenarios/dlc16_extremes.toml",
+            vec![minute, "ensemble.realisations=6"],
+        ),
+        (
+            "scenarios/fatigue_scatter.toml",
+            vec![minute, "ensemble.seeds_per_bin=1"],
+        ),
     ];
     for (file, sets) in cases {
         let cpu = study(file, &sets, "cpu");
@@ -128,9 +134,23 @@ fn shipped_studies_report_the_same_numbers_on_cpu_and_gpu() {
             .expect("fatigue channels")
         {
             let path = format!("fatigue.{name}");
-            compare(&path, &fg["channels"][name], reference, scale(reference), &mut worst);
+            compare(
+                &path,
+                &fg["channels"][name],
+                reference,
+                scale(reference),
+                &mut worst,
+            );
         }
-        println!("{file}: largest relative difference {:.2e} at {}", worst.0, worst.1);
-        assert!(worst.0 <= 0.02, "{file}: {} differs by {:e}", worst.1, worst.0);
+        println!(
+            "{file}: largest relative difference {:.2e} at {}",
+            worst.0, worst.1
+        );
+        assert!(
+            worst.0 <= 0.02,
+            "{file}: {} differs by {:e}",
+            worst.1,
+            worst.0
+        );
     }
 }

@@ -1,6 +1,6 @@
 // Standalone BEM kernel for the parity tests: the rotor loads of a batch of realisations
-// (shaders/bem.wgsl's `rotor_loads`) and, for the first `bem.element_outputs`, every element's
-// solution. Its I/O is the kernel group (1); common.wgsl, airfoil.wgsl and bem.wgsl are
+// (shaders/bem.wgsl's `rotor_loads`, cold-started) and, for the first `bem.element_outputs`,
+// every element's solution. Its I/O is the kernel group (1); common.wgsl, airfoil.wgsl and bem.wgsl are
 // prepended by src/gpu/mod.rs.
 
 @group(1) @binding(0) var<storage, read> inputs: array<BemInput>;
@@ -15,7 +15,7 @@ fn write_elements(r: u32) {
         let axes = blade_axes_of(input, blade);
         for (var i = 0u; i < bem.elements; i++) {
             element_out[(r * bem.blades + blade) * bem.elements + i] =
-                element_load(input, frame, axes, i);
+                element_load(input, frame, axes, i, 0.0, false);
         }
     }
 }
@@ -23,7 +23,7 @@ fn write_elements(r: u32) {
 @compute @workgroup_size(64)
 fn main(@builtin(global_invocation_id) id: vec3<u32>) {
     if id.x < bem.realisations {
-        outputs[id.x] = rotor_loads(inputs[id.x]).out;
+        outputs[id.x] = rotor_loads(inputs[id.x], id.x, false).out;
         if id.x < bem.element_outputs {
             write_elements(id.x);
         }

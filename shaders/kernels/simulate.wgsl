@@ -263,7 +263,10 @@ fn rk4_stage(r: u32, s: ptr<function, SimState>) {
     }
 }
 
-@compute @workgroup_size(8)
+// Invocations per workgroup, set by the host for the adapter (src/gpu/simulation.rs).
+override WORKGROUP_SIZE: u32 = 64u;
+
+@compute @workgroup_size(WORKGROUP_SIZE)
 fn main(@builtin(global_invocation_id) id: vec3<u32>) {
     let r = id.x;
     if r >= sim.realisations {

@@ -3,8 +3,8 @@
 use super::ScenarioArgs;
 use crate::ensemble::Backend as Runner;
 use crate::ensemble::runner::{self, Plan, Progress, Shard};
-use crate::gpu::simulation::GpuSettings;
 use crate::gpu::context::{AdapterChoice, GpuContext};
+use crate::gpu::simulation::{GpuSettings, Simulator};
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
@@ -90,7 +90,10 @@ pub fn run(a: &EnsembleArgs) -> Result<(), Box<dyn std::error::Error>> {
         }
         Backend::Auto => match GpuContext::new(AdapterChoice::Hardware) {
             Ok(ctx) => {
-                eprintln!("backend auto: hardware adapter {}; running on the GPU", ctx.adapter);
+                eprintln!(
+                    "backend auto: hardware adapter {}; running on the GPU",
+                    ctx.adapter
+                );
                 Some(ctx)
             }
             Err(e) => {
@@ -101,8 +104,9 @@ pub fn run(a: &EnsembleArgs) -> Result<(), Box<dyn std::error::Error>> {
             }
         },
     };
-    let runner = match &gpu {
-        Some(ctx) => Runner::Gpu(ctx, GpuSettings::default()),
+    let simulator = gpu.as_ref().map(Simulator::new);
+    let runner = match &simulator {
+        Some(simulator) => Runner::Gpu(simulator, GpuSettings::default()),
         None => Runner::Cpu,
     };
     let shard = match &a.shard {

@@ -12,8 +12,7 @@ pub mod study;
 use crate::channels::Channel;
 use crate::cpu::{self, Record, RunOptions, Status};
 use crate::gpu::GpuError;
-use crate::gpu::context::GpuContext;
-use crate::gpu::simulation::{GpuSettings, run_gpu};
+use crate::gpu::simulation::{GpuSettings, Simulator};
 use crate::output::{Column, ColumnData, Table};
 use crate::scenario::Scenario;
 use crate::stats::fatigue::{WOHLER_EXPONENTS, del};
@@ -45,8 +44,8 @@ pub struct Realisation {
 pub enum Backend<'a> {
     /// The f64 CPU reference, in parallel ([`run_cpu`]).
     Cpu,
-    /// The f32 GPU runner ([`crate::gpu::simulation::run_gpu`]).
-    Gpu(&'a GpuContext, GpuSettings),
+    /// The f32 GPU runner ([`Simulator::run`]).
+    Gpu(&'a Simulator<'a>, GpuSettings),
 }
 
 impl Backend<'_> {
@@ -60,7 +59,7 @@ impl Backend<'_> {
     ) -> Result<Vec<Realisation>, GpuError> {
         match self {
             Backend::Cpu => Ok(run_cpu(scenario, indices, keep)),
-            Backend::Gpu(ctx, settings) => run_gpu(ctx, scenario, indices, keep, settings),
+            Backend::Gpu(simulator, settings) => simulator.run(scenario, indices, keep, settings),
         }
     }
 }

@@ -300,6 +300,8 @@ impl BemKernel {
             "element out",
             (element_outputs * elements_per_rotor).max(1),
         );
+        // Every element's inflow angle, which the cold-started kernel writes and never reads.
+        let phi = output_buffer::<f32>(device, "bem phi", inputs.len() * elements_per_rotor);
         let model = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("bem model"),
             layout: &self.pipeline.get_bind_group_layout(0),
@@ -312,6 +314,7 @@ impl BemKernel {
                 entry(0, &inputs_buf),
                 entry(1, &rotor_out),
                 entry(2, &element_out),
+                entry(9, &phi),
             ],
         });
         let mut encoder = device.create_command_encoder(&Default::default());

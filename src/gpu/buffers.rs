@@ -15,6 +15,15 @@ pub fn storage<T: Pod>(device: &wgpu::Device, label: &str, data: &[T]) -> wgpu::
     })
 }
 
+/// A read-write storage buffer holding `data`, copyable to a staging buffer.
+pub fn readable_storage<T: Pod>(device: &wgpu::Device, label: &str, data: &[T]) -> wgpu::Buffer {
+    device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some(label),
+        contents: bytemuck::cast_slice(data),
+        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+    })
+}
+
 /// A bind-group entry binding the whole of `buffer`.
 pub fn entry(binding: u32, buffer: &wgpu::Buffer) -> wgpu::BindGroupEntry<'_> {
     wgpu::BindGroupEntry {
@@ -86,6 +95,16 @@ pub fn uniform<T: Pod>(device: &wgpu::Device, label: &str, value: &T) -> wgpu::B
 /// The compute pipeline of `source`'s `main`, its bind-group layouts derived from the shader
 /// (only the bindings `main` uses appear in them).
 pub fn compute_pipeline(ctx: &GpuContext, label: &str, source: &str) -> wgpu::ComputePipeline {
+    compute_pipeline_with(ctx, label, source, &[])
+}
+
+/// [`compute_pipeline`] with values for the shader's `override` constants.
+pub fn compute_pipeline_with(
+    ctx: &GpuContext,
+    label: &str,
+    source: &str,
+    constants: &[(&str, f64)],
+) -> wgpu::ComputePipeline {
     let module = ctx
         .device
         .create_shader_module(wgpu::ShaderModuleDescriptor {
@@ -98,7 +117,31 @@ pub fn compute_pipeline(ctx: &GpuContext, label: &str, source: &str) -> wgpu::Co
             layout: None,
             module: &module,
             entry_point: Some("main"),
-            compilation_options: Default::default(),
+            compilation_options: wgpu::PipelineCompilationOptions {
+                constants,
+                ..Default::default()
+            },
             cache: None,
         })
+}
+
+/// Fails with [`GpuError::BatchTooLarge`] when `bytes` exceed the device's storage binding
+/// size.
+pub fn check_binding_size(
+    ctx: &GpuContext,
+    what: &'static str,
+    bytes: usize,
+) -> Result<(), GpuError> {
+    let limits = ctx.limits();
+    let limit = limits
+        .max_storage_buffer_binding_size
+        .min(limits.max_buffer_size);
+    if bytes as u64 > limit {
+        return Err(GpuError::BatchTooLarge {
+            what,
+            value: bytes as u64,
+            limit,
+        });
+    }
+    Ok(())
 }

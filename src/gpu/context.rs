@@ -263,6 +263,9 @@ impl GpuContext {
 fn required_limits(adapter: &wgpu::Limits) -> wgpu::Limits {
     wgpu::Limits {
         max_storage_buffers_per_shader_stage: adapter.max_storage_buffers_per_shader_stage,
+        max_uniform_buffers_per_shader_stage: adapter.max_uniform_buffers_per_shader_stage,
+        max_buffers_and_acceleration_structures_per_shader_stage: adapter
+            .max_buffers_and_acceleration_structures_per_shader_stage,
         max_storage_buffer_binding_size: adapter.max_storage_buffer_binding_size,
         max_buffer_size: adapter.max_buffer_size,
         max_bind_groups: adapter.max_bind_groups,

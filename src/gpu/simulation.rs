@@ -31,19 +31,20 @@ use crate::ensemble::study::{self, Sampled};
 use crate::ensemble::{Realisation, del_reference_cycles};
 use crate::gpu::bem::RotorData;
 use crate::gpu::buffers::{
-    compute_pipeline, entry, output_buffer, read_back, staging_for, storage, uniform,
+    check_binding_size, compute_pipeline_with, entry, output_buffer, read_back, readable_storage,
+    staging_for, storage, uniform,
 };
 use crate::gpu::catenary::gpu_lines;
 use crate::gpu::context::{GpuContext, GpuError};
-use crate::gpu::controller::ControllerGpu;
+
 use crate::gpu::hydrostatics::spar_sections;
 use crate::gpu::layout::{
-    ChannelStats, HydrostaticsParams, LineOutput, MassGpu, MorisonParams, Params, SIM_DIVERGED, SIM_DONE,
-    SIM_NOT_KEPT, SimParams, SimState, StateGpu, TurningMeta,
+    ChannelStats, ControllerGpu, HydrostaticsParams, LineOutput, MassGpu, MorisonParams, Params,
+    SIM_DIVERGED, SIM_DONE, SIM_NOT_KEPT, SimParams, SimState, StateGpu, TurningMeta,
 };
 use crate::gpu::morison::{SeaData, morison_loop_trips, strips};
 use crate::gpu::simulation_source;
-use crate::gpu::wind::WindData;
+use crate::gpu::wind::{WIND_SAMPLES_BINDING, WINDS_BINDING, WindTables};
 use crate::model::bem::BRENT_ITERATIONS;
 use crate::model::catenary::{MAX_HALVINGS, MAX_ITERATIONS};
 use crate::model::controller::ControllerState;
@@ -54,8 +55,6 @@ use crate::stats::fatigue::{WOHLER_EXPONENTS, del};
 use crate::stats::rainflow::rainflow;
 use crate::stats::running::Running;
 
-/// Invocations per workgroup, `@workgroup_size` of `shaders/kernels/simulate.wgsl`.
-const WORKGROUP_SIZE: u32 = 8;
 /// lavapipe's silent cut-off of a shader's loop iterations, with a margin.
 const MAX_LOOP_ITERATIONS: u64 = 65_000;
 /// Steps per dispatch on a hardware GPU: long enough that launches are few, short enough that
@@ -92,7 +91,8 @@ impl Default for GpuSettings {
 /// components, the catenary's lines × Newton × line-search budget, the hydrostatics, the
 /// elevation, statistics and turning points of one sample, and a margin for the rigid body.
 pub fn trips_per_evaluation(s: &Scenario, components: usize) -> u64 {
-    let bem = (s.rotor.num_blades * s.rotor.elements.len()) as u64 * (BRENT_ITERATIONS as u64 + 100);
+    let bem =
+        (s.rotor.num_blades * s.rotor.elements.len()) as u64 * (BRENT_ITERATIONS as u64 + 100);
     let morison = morison_loop_trips(System::new(s).morison.strips.len(), components);
     let catenary = (s.mooring.lines.len() * MAX_ITERATIONS * (MAX_HALVINGS + 1)) as u64;
     // shaders/hydrostatics.wgsl: 2 trips per section for the edge roots, 3 for the submerged
@@ -118,7 +118,8 @@ pub fn memory_per_realisation(
         + lines * size_of::<LineOutput>()
         + components * size_of::<crate::gpu::layout::WaveComponentGpu>()
         + size_of::<crate::gpu::layout::SeaGpu>()
-        + WindData::bytes_per_realisation(wind_samples)
+        + size_of::<crate::gpu::layout::WindGpu>()
+        + wind_samples * size_of::<f32>()
 }
 
 impl MassGpu {
@@ -262,211 +263,321 @@ struct Readback {
     series: Vec<f32>,
 }
 
-/// Runs realisations `indices` of `scenario` on the GPU; keeps the full series of those in
-/// `keep`. Results come back in the order of `indices`, as [`crate::ensemble::run_cpu`]'s.
-pub fn run_gpu(
-    ctx: &GpuContext,
-    scenario: &Scenario,
-    indices: &[u64],
-    keep: &[u64],
-    settings: &GpuSettings,
-) -> Result<Vec<Realisation>, GpuError> {
-    if indices.is_empty() {
-        return Ok(Vec::new());
-    }
-    let sys = System::new(scenario);
-    let lines = sys.mooring.lines.len();
-    if 30 + 2 * lines > MAX_CHANNELS {
-        return Err(GpuError::BatchTooLarge {
-            what: "mooring lines",
-            value: lines as u64,
-            limit: ((MAX_CHANNELS - 30) / 2) as u64,
-        });
-    }
-    let mut kept = 0;
-    let starts: Vec<Start> = indices
-        .iter()
-        .map(|&i| {
-            let slot = keep.contains(&i).then(|| {
-                kept += 1;
-                kept - 1
-            });
-            start(scenario, i, slot)
-        })
-        .collect();
-    let mut params = sim_params(scenario, &sys, starts.len());
-    params.turning_capacity = settings.turning_capacity.max(2) as u32;
-    let seas: Vec<_> = starts
-        .iter()
-        .map(|s| s.scenario.sea(s.index))
-        .collect();
-    let winds: Vec<_> = starts
-        .iter()
-        .map(|s| s.scenario.wind_series(s.index))
-        .collect();
-    let tau = 0.5 * scenario.simulation.dt;
-    let sea_data = SeaData::new(ctx, &seas, tau)?;
-    let trips = trips_per_evaluation(scenario, sea_data.most_components);
-    params.evaluations = match settings.evaluations_per_dispatch {
-        Some(e) => e.max(1),
-        None if ctx.adapter.is_software() => {
-            if trips > MAX_LOOP_ITERATIONS {
-                return Err(GpuError::BatchTooLarge {
-                    what: "loop iterations of one evaluation (lavapipe stops loops at 65 535)",
-                    value: trips,
-                    limit: MAX_LOOP_ITERATIONS,
-                });
-            }
-            (MAX_LOOP_ITERATIONS / trips) as u32
-        }
-        None => (HARDWARE_STEPS_PER_DISPATCH * (4 + 1)) as u32,
-    };
-    let readback = dispatch(ctx, scenario, &sys, &params, &starts, &sea_data, &winds, kept)?;
-    Ok(collect(scenario, &params, starts, &readback))
+/// The compiled simulation kernel on one device.
+#[derive(Debug)]
+pub struct Simulator<'a> {
+    ctx: &'a GpuContext,
+    pipeline: wgpu::ComputePipeline,
+    workgroup_size: u32,
 }
 
-/// Uploads, dispatches until the end and reads back.
-#[allow(clippy::too_many_arguments)]
-fn dispatch(
-    ctx: &GpuContext,
-    scenario: &Scenario,
-    sys: &System,
-    params: &SimParams,
-    starts: &[Start],
-    sea_data: &SeaData,
-    winds: &[crate::model::wind::WindSeries],
-    kept: usize,
-) -> Result<Readback, GpuError> {
-    let device = &ctx.device;
-    let n = starts.len();
-    let pipeline = compute_pipeline(ctx, "simulate", &simulation_source());
-    let rotor = RotorData::new(ctx, &sys.rotor, sys.environment.air_density)
-        .map_err(|e| GpuError::Model(e.to_string()))?;
-    let bem_params = uniform(device, "bem params", &rotor.params);
-    let morison_params = uniform(
-        device,
-        "morison params",
-        &MorisonParams::new(&sys.morison, &sys.environment, n),
-    );
-    let strips = strips(ctx, &sys.morison);
-    let mooring_params = uniform(device, "mooring params", &Params::new(sys.mooring.lines.len(), n));
-    let lines = storage(device, "mooring lines", &gpu_lines(&sys.mooring)?);
-    let controller = uniform(device, "controller", &ControllerGpu::new(&scenario.controller));
-    let sim = uniform(device, "sim params", params);
-    let fatigue: Vec<u32> = channels(sys.mooring.lines.len())
-        .iter()
-        .enumerate()
-        .filter(|(_, c)| c.fatigue)
-        .map(|(i, _)| i as u32)
-        .collect();
-    let fatigue_buf = storage(device, "fatigue channels", &fatigue);
-    let wind = WindData::new(ctx, winds)?;
-
-    let states: Vec<SimState> = starts.iter().map(|s| s.state).collect();
-    let states_buf = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("states"),
-        size: size_of_val(states.as_slice()) as u64,
-        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    });
-    ctx.queue.write_buffer(&states_buf, 0, bytemuck::cast_slice(&states));
-    let channels = params.channels as usize;
-    let fatigue_count = params.fatigue as usize;
-    let capacity = params.turning_capacity as usize;
-    let stats = output_buffer::<ChannelStats>(device, "stats", n * channels);
-    let turning = output_buffer::<f32>(device, "turning points", (n * fatigue_count * capacity).max(1));
-    let meta = output_buffer::<TurningMeta>(device, "turning meta", (n * fatigue_count).max(1));
-    let series = output_buffer::<f32>(
-        device,
-        "series",
-        (kept * params.samples as usize * channels).max(1),
-    );
-    let line_out = output_buffer::<LineOutput>(device, "line out", n * sys.mooring.lines.len());
-    let mut model_entries = rotor.entries(&bem_params).to_vec();
-    model_entries.extend([
-        entry(5, &morison_params),
-        entry(6, &strips),
-        entry(7, &mooring_params),
-        entry(8, &lines),
-        entry(11, &controller),
-        entry(12, &sim),
-        entry(13, &fatigue_buf),
-    ]);
-    let hydrostatics = uniform(
-        device,
-        "hydrostatics",
-        &HydrostaticsParams::new(&sys.spar, &sys.environment),
-    );
-    let sections = storage(device, "spar sections", &spar_sections(&sys.spar));
-    model_entries.extend([entry(9, &hydrostatics), entry(10, &sections)]);
-    let mut environment_entries = sea_data.entries().to_vec();
-    environment_entries.extend(wind.entries());
-    let group = |g: u32, label: &str, entries: &[wgpu::BindGroupEntry]| {
-        device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some(label),
-            layout: &pipeline.get_bind_group_layout(g),
-            entries,
-        })
-    };
-    let model = group(0, "simulate model", &model_entries);
-    let io = group(
-        1,
-        "simulate io",
-        &[
-            entry(0, &states_buf),
-            entry(1, &stats),
-            entry(2, &turning),
-            entry(3, &meta),
-            entry(4, &series),
-            entry(8, &line_out),
-        ],
-    );
-    let environment = group(2, "simulate environment", &environment_entries);
-    let workgroups = n.div_ceil(WORKGROUP_SIZE as usize) as u32;
-    let every = params.output_every as u64;
-    let total = params.total_steps as u64;
-    let iterations = 4 * total + total / every + 2;
-    let dispatches = iterations.div_ceil(params.evaluations as u64);
-    let mut done = 0;
-    while done < dispatches {
-        let chunk = DISPATCHES_PER_SUBMIT.min(dispatches - done);
-        let mut encoder = device.create_command_encoder(&Default::default());
-        {
-            let mut pass = encoder.begin_compute_pass(&Default::default());
-            pass.set_pipeline(&pipeline);
-            pass.set_bind_group(0, &model, &[]);
-            pass.set_bind_group(1, &io, &[]);
-            pass.set_bind_group(2, &environment, &[]);
-            for _ in 0..chunk {
-                pass.dispatch_workgroups(workgroups, 1, 1);
-            }
+impl<'a> Simulator<'a> {
+    /// Compiles the kernel for `ctx`'s adapter (once: lavapipe takes seconds): 64 invocations
+    /// per workgroup on a hardware GPU (two warps), 8 on a software adapter, whose threads
+    /// each take whole workgroups (a batch of 64 then keeps 8 threads busy, not one).
+    pub fn new(ctx: &'a GpuContext) -> Self {
+        let workgroup_size = if ctx.adapter.is_software() { 8 } else { 64 };
+        let pipeline = compute_pipeline_with(
+            ctx,
+            "simulate",
+            &simulation_source(),
+            &[("WORKGROUP_SIZE", workgroup_size as f64)],
+        );
+        Self {
+            ctx,
+            pipeline,
+            workgroup_size,
         }
+    }
+
+    /// Runs realisations `indices` of `scenario`; keeps the full series of those in `keep`.
+    /// Results come back in the order of `indices`, as [`crate::ensemble::run_cpu`]'s. A
+    /// batch larger than the device's storage bindings hold runs as several.
+    pub fn run(
+        &self,
+        scenario: &Scenario,
+        indices: &[u64],
+        keep: &[u64],
+        settings: &GpuSettings,
+    ) -> Result<Vec<Realisation>, GpuError> {
+        let per_batch = self.realisations_per_batch(scenario, settings);
+        let mut out = Vec::with_capacity(indices.len());
+        for batch in indices.chunks(per_batch) {
+            out.extend(self.run_batch(scenario, batch, keep, settings)?);
+        }
+        Ok(out)
+    }
+
+    /// The most realisations whose turning points fit one storage binding (the largest
+    /// per-realisation buffer), and at most 65 535 workgroups.
+    fn realisations_per_batch(&self, scenario: &Scenario, settings: &GpuSettings) -> usize {
+        let limits = self.ctx.limits();
+        let binding = limits
+            .max_storage_buffer_binding_size
+            .min(limits.max_buffer_size) as usize;
+        let chans = channels(scenario.mooring.lines.len());
+        let fatigue = chans.iter().filter(|c| c.fatigue).count().max(1);
+        let by_binding = binding / (fatigue * settings.turning_capacity.max(2) * size_of::<f32>());
+        let by_groups =
+            limits.max_compute_workgroups_per_dimension as usize * self.workgroup_size as usize;
+        by_binding.min(by_groups).max(1)
+    }
+
+    fn run_batch(
+        &self,
+        scenario: &Scenario,
+        indices: &[u64],
+        keep: &[u64],
+        settings: &GpuSettings,
+    ) -> Result<Vec<Realisation>, GpuError> {
+        if indices.is_empty() {
+            return Ok(Vec::new());
+        }
+        let ctx = self.ctx;
+        let sys = System::new(scenario);
+        let lines = sys.mooring.lines.len();
+        if 30 + 2 * lines > MAX_CHANNELS {
+            return Err(GpuError::BatchTooLarge {
+                what: "mooring lines",
+                value: lines as u64,
+                limit: ((MAX_CHANNELS - 30) / 2) as u64,
+            });
+        }
+        let mut kept = 0;
+        let starts: Vec<Start> = indices
+            .iter()
+            .map(|&i| {
+                let slot = keep.contains(&i).then(|| {
+                    kept += 1;
+                    kept - 1
+                });
+                start(scenario, i, slot)
+            })
+            .collect();
+        let mut params = sim_params(scenario, &sys, starts.len());
+        params.turning_capacity = settings.turning_capacity.max(2) as u32;
+        let seas: Vec<_> = starts.iter().map(|s| s.scenario.sea(s.index)).collect();
+        let winds: Vec<_> = starts
+            .iter()
+            .map(|s| s.scenario.wind_series(s.index))
+            .collect();
+        let sea_data = SeaData::new(ctx, &seas, 0.5 * scenario.simulation.dt)?;
+        let trips = trips_per_evaluation(scenario, sea_data.most_components);
+        params.evaluations = match settings.evaluations_per_dispatch {
+            Some(e) => e.max(1),
+            None if ctx.adapter.is_software() => {
+                if trips > MAX_LOOP_ITERATIONS {
+                    return Err(GpuError::BatchTooLarge {
+                        what: "loop iterations of one evaluation (lavapipe stops loops at 65 535)",
+                        value: trips,
+                        limit: MAX_LOOP_ITERATIONS,
+                    });
+                }
+                (MAX_LOOP_ITERATIONS / trips) as u32
+            }
+            None => (HARDWARE_STEPS_PER_DISPATCH * 5) as u32,
+        };
+        let batch = Batch {
+            scenario,
+            sys: &sys,
+            params: &params,
+            starts: &starts,
+            seas: &sea_data,
+            winds: &winds,
+            kept,
+        };
+        let readback = self.dispatch(&batch)?;
+        Ok(collect(scenario, &params, starts, &readback))
+    }
+}
+
+/// What one batch uploads.
+struct Batch<'b> {
+    scenario: &'b Scenario,
+    sys: &'b System,
+    params: &'b SimParams,
+    starts: &'b [Start],
+    seas: &'b SeaData,
+    winds: &'b [crate::model::wind::WindSeries],
+    kept: usize,
+}
+
+impl Simulator<'_> {
+    /// Uploads, dispatches until the end and reads back.
+    fn dispatch(&self, b: &Batch) -> Result<Readback, GpuError> {
+        let (ctx, pipeline) = (self.ctx, &self.pipeline);
+        let Batch {
+            scenario,
+            sys,
+            params,
+            starts,
+            seas: sea_data,
+            winds,
+            kept,
+        } = *b;
+        let device = &ctx.device;
+        let n = starts.len();
+        let rotor = RotorData::new(ctx, &sys.rotor, sys.environment.air_density)
+            .map_err(|e| GpuError::Model(e.to_string()))?;
+        let bem_params = uniform(device, "bem params", &rotor.params);
+        let morison_params = uniform(
+            device,
+            "morison params",
+            &MorisonParams::new(&sys.morison, &sys.environment, n),
+        );
+        let strips = strips(ctx, &sys.morison);
+        let mooring_params = uniform(
+            device,
+            "mooring params",
+            &Params::new(sys.mooring.lines.len(), n),
+        );
+        let lines = storage(device, "mooring lines", &gpu_lines(&sys.mooring)?);
+        let controller = uniform(
+            device,
+            "controller",
+            &ControllerGpu::new(&scenario.controller),
+        );
+        let sim = uniform(device, "sim params", params);
+        let fatigue: Vec<u32> = channels(sys.mooring.lines.len())
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| c.fatigue)
+            .map(|(i, _)| i as u32)
+            .collect();
+        let fatigue_buf = storage(device, "fatigue channels", &fatigue);
+        let wind = WindTables::new(winds);
+        let wind_records = storage(device, "winds", &wind.winds);
+        let wind_samples = storage(device, "wind samples", &wind.samples);
+
+        let states: Vec<SimState> = starts.iter().map(|s| s.state).collect();
+        let states_buf = readable_storage(device, "states", &states);
+        let channels = params.channels as usize;
+        let fatigue_count = params.fatigue as usize;
+        let capacity = params.turning_capacity as usize;
+        let f32_bytes = size_of::<f32>();
+        for (what, bytes) in [
+            ("wind sample bytes", wind.samples.len() * f32_bytes),
+            (
+                "turning-point bytes",
+                n * fatigue_count * capacity * f32_bytes,
+            ),
+            (
+                "kept series bytes",
+                kept * params.samples as usize * channels * f32_bytes,
+            ),
+            ("statistics bytes", n * channels * size_of::<ChannelStats>()),
+        ] {
+            check_binding_size(ctx, what, bytes)?;
+        }
+        let stats = output_buffer::<ChannelStats>(device, "stats", n * channels);
+        let turning = output_buffer::<f32>(
+            device,
+            "turning points",
+            (n * fatigue_count * capacity).max(1),
+        );
+        let meta = output_buffer::<TurningMeta>(device, "turning meta", (n * fatigue_count).max(1));
+        let series = output_buffer::<f32>(
+            device,
+            "series",
+            (kept * params.samples as usize * channels).max(1),
+        );
+        let line_out = output_buffer::<LineOutput>(device, "line out", n * sys.mooring.lines.len());
+        let bem_phi = output_buffer::<f32>(
+            device,
+            "bem phi",
+            n * sys.rotor.num_blades * sys.rotor.elements.len(),
+        );
+        let mut model_entries = rotor.entries(&bem_params).to_vec();
+        model_entries.extend([
+            entry(5, &morison_params),
+            entry(6, &strips),
+            entry(7, &mooring_params),
+            entry(8, &lines),
+            entry(11, &controller),
+            entry(12, &sim),
+            entry(13, &fatigue_buf),
+        ]);
+        let hydrostatics = uniform(
+            device,
+            "hydrostatics",
+            &HydrostaticsParams::new(&sys.spar, &sys.environment),
+        );
+        let sections = storage(device, "spar sections", &spar_sections(&sys.spar));
+        model_entries.extend([entry(9, &hydrostatics), entry(10, &sections)]);
+        let mut environment_entries = sea_data.entries().to_vec();
+        environment_entries.extend([
+            entry(WINDS_BINDING, &wind_records),
+            entry(WIND_SAMPLES_BINDING, &wind_samples),
+        ]);
+        let group = |g: u32, label: &str, entries: &[wgpu::BindGroupEntry]| {
+            device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some(label),
+                layout: &pipeline.get_bind_group_layout(g),
+                entries,
+            })
+        };
+        let model = group(0, "simulate model", &model_entries);
+        let io = group(
+            1,
+            "simulate io",
+            &[
+                entry(0, &states_buf),
+                entry(1, &stats),
+                entry(2, &turning),
+                entry(3, &meta),
+                entry(4, &series),
+                entry(8, &line_out),
+                entry(9, &bem_phi),
+            ],
+        );
+        let environment = group(2, "simulate environment", &environment_entries);
+        let workgroups = n.div_ceil(self.workgroup_size as usize) as u32;
+        let every = params.output_every as u64;
+        let total = params.total_steps as u64;
+        let iterations = 4 * total + total / every + 2;
+        let dispatches = iterations.div_ceil(params.evaluations as u64);
+        let mut done = 0;
+        while done < dispatches {
+            let chunk = DISPATCHES_PER_SUBMIT.min(dispatches - done);
+            let mut encoder = device.create_command_encoder(&Default::default());
+            {
+                let mut pass = encoder.begin_compute_pass(&Default::default());
+                pass.set_pipeline(pipeline);
+                pass.set_bind_group(0, &model, &[]);
+                pass.set_bind_group(1, &io, &[]);
+                pass.set_bind_group(2, &environment, &[]);
+                for _ in 0..chunk {
+                    pass.dispatch_workgroups(workgroups, 1, 1);
+                }
+            }
+            ctx.queue.submit([encoder.finish()]);
+            done += chunk;
+        }
+        let mut encoder = device.create_command_encoder(&Default::default());
+        let staged = [&states_buf, &stats, &turning, &meta, &series]
+            .map(|b| staging_for(device, &mut encoder, b));
         ctx.queue.submit([encoder.finish()]);
-        done += chunk;
+        let readback = Readback {
+            states: read_back(ctx, &staged[0])?,
+            stats: read_back(ctx, &staged[1])?,
+            turning: read_back(ctx, &staged[2])?,
+            meta: read_back(ctx, &staged[3])?,
+            series: read_back(ctx, &staged[4])?,
+        };
+        if let Some((i, s)) = readback
+            .states
+            .iter()
+            .enumerate()
+            .find(|(_, s)| s.status != SIM_DONE && s.status != SIM_DIVERGED)
+        {
+            return Err(GpuError::Truncated {
+                realisation: starts[i].index,
+                step: s.step as u64,
+                steps: total,
+            });
+        }
+        Ok(readback)
     }
-    let mut encoder = device.create_command_encoder(&Default::default());
-    let staged = [&states_buf, &stats, &turning, &meta, &series].map(|b| staging_for(device, &mut encoder, b));
-    ctx.queue.submit([encoder.finish()]);
-    let readback = Readback {
-        states: read_back(ctx, &staged[0])?,
-        stats: read_back(ctx, &staged[1])?,
-        turning: read_back(ctx, &staged[2])?,
-        meta: read_back(ctx, &staged[3])?,
-        series: read_back(ctx, &staged[4])?,
-    };
-    if let Some((i, s)) = readback
-        .states
-        .iter()
-        .enumerate()
-        .find(|(_, s)| s.status != SIM_DONE && s.status != SIM_DIVERGED)
-    {
-        return Err(GpuError::Truncated {
-            realisation: starts[i].index,
-            step: s.step as u64,
-            steps: total,
-        });
-    }
-    Ok(readback)
 }
 
 /// The divergence message of a realisation the device stopped, worded as the CPU words it.
@@ -524,7 +635,13 @@ fn collect(
                     if count == 0 {
                         Running::default()
                     } else {
-                        Running::from_parts(count, c.min as f64, c.max as f64, c.mean as f64, c.m2 as f64)
+                        Running::from_parts(
+                            count,
+                            c.min as f64,
+                            c.max as f64,
+                            c.mean as f64,
+                            c.m2 as f64,
+                        )
                     }
                 })
                 .collect();
@@ -535,7 +652,8 @@ fn collect(
                     if m.overflowed != 0 {
                         return [f64::NAN; 4];
                     }
-                    let points: Vec<f64> = rb.turning[slot * capacity..slot * capacity + m.count as usize]
+                    let points: Vec<f64> = rb.turning
+                        [slot * capacity..slot * capacity + m.count as usize]
                         .iter()
                         .map(|&x| x as f64)
                         .collect();

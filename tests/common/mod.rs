@@ -1,3 +1,4 @@
+#![allow(dead_code)] // Each test binary uses a part of what is here.
 //! What the GPU parity tests share: a private runtime directory for Mesa, the adapter (or a
 //! clear failure under CI), and the run's random seed.
 
