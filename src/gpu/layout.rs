@@ -586,25 +586,6 @@ impl BemInput {
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// Infinite EA becomes zero compliance; the DOFs keep their order.
-    #[test]
-    fn conversions() {
-        let p = LineProperties {
-            length: 902.2,
-            weight: 698.094,
-            ea: f64::INFINITY,
-            seabed_friction: 1.0,
-        };
-        assert_eq!(LineParams::from(&p).compliance, 0.0);
-        let q = PoseInput::from_dofs(&[1.0, 2.0, 3.0, 0.1, 0.2, 0.3]);
-        assert_eq!(q.translation, [1.0, 2.0, 3.0, 0.0]);
-        assert_eq!(q.rotation, [0.1, 0.2, 0.3, 0.0]);
-    }
-}
 
 // ---- The coupled simulation (src/gpu/simulation.rs, shaders/kernels/simulate.wgsl) ----
 
@@ -986,4 +967,24 @@ pub struct WindQuery {
     pub realisation: u32,
     /// Time, s.
     pub t: f32,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Infinite EA becomes zero compliance; the DOFs keep their order.
+    #[test]
+    fn conversions() {
+        let p = LineProperties {
+            length: 902.2,
+            weight: 698.094,
+            ea: f64::INFINITY,
+            seabed_friction: 1.0,
+        };
+        assert_eq!(LineParams::from(&p).compliance, 0.0);
+        let q = PoseInput::from_dofs(&[1.0, 2.0, 3.0, 0.1, 0.2, 0.3]);
+        assert_eq!(q.translation, [1.0, 2.0, 3.0, 0.0]);
+        assert_eq!(q.rotation, [0.1, 0.2, 0.3, 0.0]);
+    }
 }
