@@ -6,7 +6,8 @@
 //!
 //! `cargo bench --bench ensemble`; `FOWT_BENCH_N=64,256,1024` (default 64,256) sets the
 //! ensemble sizes, `FOWT_BENCH_SECONDS` (default 20) the simulated time of each realisation,
-//! `FOWT_BENCH_BACKENDS=cpu1,cpu,gpu` (default all three) what runs. Each case runs once: an
+//! `FOWT_BENCH_BACKENDS=cpu1,cpu,gpu` (default all three) what runs, `FOWT_BENCH_WORKGROUP`
+//! the GPU's invocations per workgroup (default: the adapter's, see `Simulator::new`). Each case runs once: an
 //! ensemble is long enough to average out the machine's noise.
 
 use fowt::channels::channels;
@@ -74,7 +75,10 @@ fn main() {
     if let Some(ctx) = &ctx {
         println!("adapter: {}", ctx.adapter);
     }
-    let simulator = ctx.as_ref().map(Simulator::new);
+    let simulator = ctx.as_ref().map(|ctx| match std::env::var("FOWT_BENCH_WORKGROUP") {
+        Ok(size) => Simulator::with_workgroup_size(ctx, size.parse().expect("FOWT_BENCH_WORKGROUP")),
+        Err(_) => Simulator::new(ctx),
+    });
     println!("threads: {}", rayon::current_num_threads());
     for &n in &sizes {
         let indices: Vec<u64> = (0..n).collect();

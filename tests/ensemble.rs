@@ -54,7 +54,7 @@ fn the_table_has_one_row_per_realisation_with_unit_carrying_statistics() {
 }
 
 #[test]
-fn cli_writes_the_files_and_refuses_the_unfinished_gpu_runner() {
+fn cli_writes_the_same_files_on_every_backend() {
     let dir = |backend: &str| {
         std::env::temp_dir().join(format!("fowt-ensemble-{backend}-{}", std::process::id()))
     };
@@ -116,9 +116,28 @@ fn cli_writes_the_files_and_refuses_the_unfinished_gpu_runner() {
         String::from_utf8_lossy(&auto.stderr)
     );
     assert!(String::from_utf8_lossy(&auto.stderr).contains("running on the CPU"));
+    // The GPU runner writes the same files with the same columns; without any Vulkan adapter
+    // (allowed outside CI only) it fails naming the packages that provide one.
     let gpu = run("gpu");
-    assert!(!gpu.status.success());
-    assert!(String::from_utf8_lossy(&gpu.stderr).contains("--backend gpu"));
+    let stderr = String::from_utf8_lossy(&gpu.stderr);
+    if gpu.status.success() {
+        let gpu_dir = dir("gpu");
+        let (gpu_table, _) =
+            fowt::output::read_parquet(&gpu_dir.join("realisations.parquet")).unwrap();
+        let names = |t: &fowt::output::Table| -> Vec<String> {
+            t.columns
+                .iter()
+                .map(|c| format!("{} [{}]", c.name, c.unit))
+                .collect()
+        };
+        assert_eq!(names(&gpu_table), names(&table));
+        assert_eq!(gpu_table.checked_rows().unwrap(), 3);
+        assert!(gpu_dir.join("timeseries_1.parquet").exists());
+        assert!(!gpu_dir.join("timeseries_0.parquet").exists());
+    } else {
+        assert_ne!(std::env::var("CI").as_deref(), Ok("true"), "{stderr}");
+        assert!(stderr.contains("mesa-vulkan-drivers"), "{stderr}");
+    }
 }
 
 fn load_with(path: &str, sets: &[&str]) -> Result<scenario::Scenario, scenario::ScenarioError> {

@@ -586,7 +586,6 @@ impl BemInput {
     }
 }
 
-
 // ---- The coupled simulation (src/gpu/simulation.rs, shaders/kernels/simulate.wgsl) ----
 
 /// Mass, centre of mass and inertia about the centre of mass, body frame, f32

@@ -1,21 +1,28 @@
-//! The GPU path (wgpu, WGSL, f32): load kernels that mirror `crate::model` function by
-//! function, checked against the f64 CPU reference by the parity tests
-//! (tests/gpu_parity_*.rs) on the software adapter in CI.
+//! The GPU path (wgpu, WGSL, f32): one WGSL file per model in `shaders/` mirroring
+//! `crate::model` function by function, joined into the ensemble simulation kernel and into a
+//! standalone kernel per model (`shaders/kernels/`), all checked against the f64 CPU reference
+//! by the parity tests (tests/gpu_parity_*.rs) on the software adapter in CI.
 //!
 //! - [`context`]: adapter choice and device.
 //! - [`layout`]: every CPU↔GPU struct, proven equal to `shaders/common.wgsl` by
 //!   tests/gpu_layout.rs.
-//! - [`catenary`]: the mooring loads of a batch of poses.
-//! - [`morison`]: the Morison strip loads and wave kinematics of a batch of realisations.
-//! - [`bem`]: the BEM rotor loads of a batch of realisations.
+//! - [`simulation`]: the ensemble runner — every realisation's coupled RK4 simulation with its
+//!   outputs reduced on the device.
+//! - The load models' data and standalone kernels: [`bem`] (rotor), [`morison`] (strips and
+//!   waves), [`catenary`] (mooring), [`hydrostatics`] (buoyancy), [`controller`] (the baseline
+//!   controller's step), [`wind`] (the hub-height wind record).
 
 pub mod bem;
 pub mod buffers;
 pub mod catenary;
 pub mod context;
+pub mod controller;
+pub mod hydrostatics;
 pub mod layout;
 pub mod morison;
 pub mod simulation;
+mod standalone;
+pub mod wind;
 
 pub use context::{AdapterChoice, AdapterDescription, GpuContext, GpuError};
 
@@ -31,6 +38,12 @@ pub const MORISON_WGSL: &str = include_str!("../../shaders/morison.wgsl");
 pub const AIRFOIL_WGSL: &str = include_str!("../../shaders/airfoil.wgsl");
 /// `shaders/bem.wgsl`: the BEM model functions (needs [`AIRFOIL_WGSL`]).
 pub const BEM_WGSL: &str = include_str!("../../shaders/bem.wgsl");
+/// `shaders/hydrostatics.wgsl`: `buoyancy` and its data (group 0, bindings 9–10).
+pub const HYDROSTATICS_WGSL: &str = include_str!("../../shaders/hydrostatics.wgsl");
+/// `shaders/controller.wgsl`: `controller_step` and its parameters (group 0, binding 11).
+pub const CONTROLLER_WGSL: &str = include_str!("../../shaders/controller.wgsl");
+/// `shaders/wind.wgsl`: `hub_speed` and its per-realisation records (group 2, bindings 2–3).
+pub const WIND_WGSL: &str = include_str!("../../shaders/wind.wgsl");
 /// `shaders/rigid_body.wgsl`: mass matrix, weight, inertial terms, Euler rates.
 pub const RIGID_BODY_WGSL: &str = include_str!("../../shaders/rigid_body.wgsl");
 /// `shaders/structural.wgsl`: blade-root and tower-base loads.
@@ -48,6 +61,12 @@ pub mod kernels {
     pub const MORISON: &str = include_str!("../../shaders/kernels/morison.wgsl");
     /// The standalone BEM kernel.
     pub const BEM: &str = include_str!("../../shaders/kernels/bem.wgsl");
+    /// The standalone buoyancy kernel.
+    pub const HYDROSTATICS: &str = include_str!("../../shaders/kernels/hydrostatics.wgsl");
+    /// The standalone controller kernel.
+    pub const CONTROLLER: &str = include_str!("../../shaders/kernels/controller.wgsl");
+    /// The standalone wind kernel.
+    pub const WIND: &str = include_str!("../../shaders/kernels/wind.wgsl");
     /// The ensemble simulation kernel.
     pub const SIMULATE: &str = include_str!("../../shaders/kernels/simulate.wgsl");
 }
@@ -79,6 +98,21 @@ pub fn bem_source() -> String {
     shader_source(&[AIRFOIL_WGSL, BEM_WGSL, kernels::BEM])
 }
 
+/// The standalone buoyancy kernel.
+pub fn hydrostatics_kernel_source() -> String {
+    shader_source(&[HYDROSTATICS_WGSL, kernels::HYDROSTATICS])
+}
+
+/// The standalone controller kernel.
+pub fn controller_kernel_source() -> String {
+    shader_source(&[CONTROLLER_WGSL, kernels::CONTROLLER])
+}
+
+/// The standalone wind kernel.
+pub fn wind_kernel_source() -> String {
+    shader_source(&[WIND_WGSL, kernels::WIND])
+}
+
 /// The ensemble simulation kernel: every model file and `kernels/simulate.wgsl`.
 pub fn simulation_source() -> String {
     shader_source(&[
@@ -96,51 +130,4 @@ pub fn simulation_source() -> String {
         RK4_WGSL,
         kernels::SIMULATE,
     ])
-}
-
-// ---- Hydrostatics, controller and wind: pure WGSL functions for the fused kernel, each with
-// a standalone parity kernel under shaders/kernels/ ----
-
-pub mod hydrostatics;
-mod standalone;
-
-/// `shaders/hydrostatics.wgsl`: `buoyancy` and its data bindings (group 0, bindings 9–10),
-/// without [`COMMON_WGSL`].
-pub const HYDROSTATICS_WGSL: &str = include_str!("../../shaders/hydrostatics.wgsl");
-/// `shaders/kernels/hydrostatics.wgsl`: the standalone `buoyancy` kernel (I/O in group 1).
-pub const HYDROSTATICS_KERNEL_WGSL: &str = include_str!("../../shaders/kernels/hydrostatics.wgsl");
-
-/// The complete source of the standalone buoyancy kernel: [`COMMON_WGSL`],
-/// [`HYDROSTATICS_WGSL`], [`HYDROSTATICS_KERNEL_WGSL`].
-pub fn hydrostatics_kernel_source() -> String {
-    shader_source(&[HYDROSTATICS_WGSL, HYDROSTATICS_KERNEL_WGSL])
-}
-
-pub mod controller;
-
-/// `shaders/controller.wgsl`: `controller_step` and its parameters (group 0, binding 11),
-/// without [`COMMON_WGSL`].
-pub const CONTROLLER_WGSL: &str = include_str!("../../shaders/controller.wgsl");
-/// `shaders/kernels/controller.wgsl`: the standalone `controller_step` kernel (I/O in
-/// group 1).
-pub const CONTROLLER_KERNEL_WGSL: &str = include_str!("../../shaders/kernels/controller.wgsl");
-
-/// The complete source of the standalone controller kernel: [`COMMON_WGSL`],
-/// [`CONTROLLER_WGSL`], [`CONTROLLER_KERNEL_WGSL`].
-pub fn controller_kernel_source() -> String {
-    shader_source(&[CONTROLLER_WGSL, CONTROLLER_KERNEL_WGSL])
-}
-
-pub mod wind;
-
-/// `shaders/wind.wgsl`: `hub_speed` and its per-realisation records (group 2, bindings 2–3),
-/// without [`COMMON_WGSL`].
-pub const WIND_WGSL: &str = include_str!("../../shaders/wind.wgsl");
-/// `shaders/kernels/wind.wgsl`: the standalone `hub_speed` kernel (I/O in group 1).
-pub const WIND_KERNEL_WGSL: &str = include_str!("../../shaders/kernels/wind.wgsl");
-
-/// The complete source of the standalone wind kernel: [`COMMON_WGSL`], [`WIND_WGSL`],
-/// [`WIND_KERNEL_WGSL`].
-pub fn wind_kernel_source() -> String {
-    shader_source(&[WIND_WGSL, WIND_KERNEL_WGSL])
 }

@@ -276,7 +276,12 @@ impl<'a> Simulator<'a> {
     /// per workgroup on a hardware GPU (two warps), 8 on a software adapter, whose threads
     /// each take whole workgroups (a batch of 64 then keeps 8 threads busy, not one).
     pub fn new(ctx: &'a GpuContext) -> Self {
-        let workgroup_size = if ctx.adapter.is_software() { 8 } else { 64 };
+        Self::with_workgroup_size(ctx, if ctx.adapter.is_software() { 8 } else { 64 })
+    }
+
+    /// [`Simulator::new`] with `workgroup_size` invocations per workgroup (benches/ensemble.rs
+    /// compares them).
+    pub fn with_workgroup_size(ctx: &'a GpuContext, workgroup_size: u32) -> Self {
         let pipeline = compute_pipeline_with(
             ctx,
             "simulate",
