@@ -50,8 +50,10 @@ fn main() {
         .collect();
     let backends = env_list("FOWT_BENCH_BACKENDS", "cpu1,cpu,gpu");
     let s = load_case(seconds);
-    let sea = s.sea(0);
-    let wind = s.wind_series(0);
+    // Memory at the default ten minutes (the wind record grows with the duration).
+    let ten_minutes = load_case(600.0);
+    let sea = ten_minutes.sea(0);
+    let wind = ten_minutes.wind_series(0);
     let chans = channels(s.mooring.lines.len());
     let bytes = memory_per_realisation(
         chans.len(),
@@ -62,8 +64,9 @@ fn main() {
         TURNING_CAPACITY,
     );
     println!(
-        "device memory per realisation: {bytes} bytes ({:.1} KiB) with {} wave components, a \
-         {}-sample wind record and {TURNING_CAPACITY} turning points per fatigue channel",
+        "device memory per realisation (600 s): {bytes} bytes ({:.1} KiB) with {} wave \
+         components, a {}-sample wind record and {TURNING_CAPACITY} turning points per fatigue \
+         channel",
         bytes as f64 / 1024.0,
         sea.components.len(),
         wind.speeds.len()
@@ -75,10 +78,26 @@ fn main() {
     if let Some(ctx) = &ctx {
         println!("adapter: {}", ctx.adapter);
     }
-    let simulator = ctx.as_ref().map(|ctx| match std::env::var("FOWT_BENCH_WORKGROUP") {
-        Ok(size) => Simulator::with_workgroup_size(ctx, size.parse().expect("FOWT_BENCH_WORKGROUP")),
-        Err(_) => Simulator::new(ctx),
-    });
+    let simulator = ctx
+        .as_ref()
+        .map(|ctx| match std::env::var("FOWT_BENCH_WORKGROUP") {
+            Ok(size) => {
+                Simulator::with_workgroup_size(ctx, size.parse().expect("FOWT_BENCH_WORKGROUP"))
+            }
+            Err(_) => Simulator::new(ctx),
+        });
+    if let Some(simulator) = &simulator {
+        // The driver compiles the kernel at its first dispatch: not part of the throughput.
+        let step = load_case(s.simulation.dt);
+        let started = Instant::now();
+        simulator
+            .run(&step, &[0], &[], &GpuSettings::default())
+            .expect("GPU warm-up");
+        println!(
+            "kernel compiled and first dispatch: {:.1} s",
+            started.elapsed().as_secs_f64()
+        );
+    }
     println!("threads: {}", rayon::current_num_threads());
     for &n in &sizes {
         let indices: Vec<u64> = (0..n).collect();
