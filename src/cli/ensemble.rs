@@ -38,6 +38,10 @@ pub struct EnsembleArgs {
     /// Runner.
     #[arg(long, value_enum, default_value_t)]
     backend: Backend,
+    /// Adapter of `--backend gpu`: auto (hardware preferred), hardware or software
+    /// (lavapipe); default: the FOWT_ADAPTER environment variable, else auto.
+    #[arg(long)]
+    adapter: Option<String>,
     /// Number of realisations (indices 0..N, each with its own random streams); default: the
     /// scenario's `[ensemble]` study, or 8 seeds of its load case.
     #[arg(long)]
@@ -84,7 +88,11 @@ pub fn run(a: &EnsembleArgs) -> Result<(), Box<dyn std::error::Error>> {
             None
         }
         Backend::Gpu => {
-            let ctx = GpuContext::from_env()?;
+            let choice = match &a.adapter {
+                Some(choice) => choice.parse()?,
+                None => AdapterChoice::from_env()?,
+            };
+            let ctx = GpuContext::new(choice)?;
             eprintln!("backend gpu: {}", ctx.adapter);
             Some(ctx)
         }

@@ -20,6 +20,13 @@
 //! counter must reach the end: a realisation still running after the last dispatch is an
 //! error ([`GpuError::Truncated`]), never a short result.
 //!
+//! # Decomposition
+//! One invocation per realisation (DESIGN.md §2's simpler option): every realisation's loop
+//! over load models is sequential, and branches are uniform across a workgroup because all
+//! realisations are at the same step and stage; only the iteration counts of Brent and
+//! Newton differ between lanes. The workgroup-per-realisation variant (lanes over blade
+//! elements, strips and lines) is not built; BENCHMARKS.md has what was measured.
+//!
 //! # Memory per realisation
 //! [`memory_per_realisation`] counts the device bytes a realisation needs: state, statistics,
 //! turning points, mooring scratch, its sea's components and wind record (its series too when

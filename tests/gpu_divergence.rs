@@ -1,0 +1,85 @@
+//! A realisation that diverges on the GPU is flagged with its time and cause, as the CPU flags
+//! it, while the others of its batch go on; what it computed before is kept.
+//!
+//! The load case makes every realisation run away at its own time: 18 m/s turbulent wind
+//! (each realisation its own seed) on a rotor whose controller can neither pitch (limit
+//! 0.001 rad) nor brake (torque limit 1 kN·m), so the rotor speeds up until it passes
+//! `cpu::MAX_ROTOR_RPM` (the runaway speed at 18 m/s, tip-speed ratio ≈ 13, is ≈ 35 rpm).
+//!
+//! Fails under `CI=true` without an adapter (tests/common).
+
+mod common;
+
+use common::{RuntimeDir, context};
+use fowt::cpu::Status;
+use fowt::ensemble::run_cpu;
+use fowt::gpu::simulation::{GpuSettings, Simulator};
+use fowt::scenario;
+use std::path::Path;
+
+#[test]
+fn diverging_realisations_are_flagged_as_on_the_cpu_and_keep_their_results() {
+    let _runtime = RuntimeDir::set("gpu_divergence");
+    let Some(ctx) = context() else { return };
+    let sets: Vec<String> = [
+        "simulation.duration=60",
+        "wind.speed=18",
+        "wind.ti=0.14",
+        "turbine.controller.max_pitch_rad=0.001",
+        "turbine.controller.max_torque_Nm=1000",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    let s = scenario::load(Path::new("scenarios/oc3_hywind.toml"), &sets).expect("load case");
+    let indices: Vec<u64> = (0..16).collect();
+    let keep = [3, 11];
+    let gpu = Simulator::new(&ctx)
+        .run(&s, &indices, &keep, &GpuSettings::default())
+        .expect("GPU run");
+    let cpu = run_cpu(&s, &indices, &keep);
+    let dt = s.simulation.dt;
+    let mut times = Vec::new();
+    for (g, c) in gpu.iter().zip(&cpu) {
+        let (
+            Status::Diverged {
+                time: tg,
+                cause: cg,
+            },
+            Status::Diverged {
+                time: tc,
+                cause: cc,
+            },
+        ) = (&g.status, &c.status)
+        else {
+            panic!(
+                "realisation {}: GPU {} / CPU {}",
+                g.index, g.status, c.status
+            );
+        };
+        println!(
+            "realisation {}: GPU {} / CPU {}",
+            g.index, g.status, c.status
+        );
+        assert!(cg.starts_with("rotor speed") && cc.starts_with("rotor speed"));
+        // The rotor crosses 30 rpm at Ω̇ ≈ 0.05 rad/s², 0.003 rpm per step: f32 and f64
+        // cross it within a step or two of each other.
+        assert!((tg - tc).abs() <= 2.0 * dt + 1e-9, "GPU {tg} s, CPU {tc} s");
+        // Everything sampled up to the failure is kept (one sample per output step).
+        let samples = |t: f64| (t / s.simulation.output_dt).floor() as i64;
+        let (ng, nc) = (g.stats[0].count as i64, c.stats[0].count as i64);
+        assert!(
+            (ng - nc).abs() <= 1 && (ng - samples(*tg)).abs() <= 1,
+            "{ng} vs {nc}"
+        );
+        if keep.contains(&g.index) {
+            let series = g.series.as_ref().expect("kept");
+            assert_eq!(series.columns[0].len() as i64, ng);
+        }
+        times.push(*tc);
+    }
+    // The realisations ran away at different times, so each lane stopped on its own.
+    let first = times.iter().copied().fold(f64::MAX, f64::min);
+    let last = times.iter().copied().fold(f64::MIN, f64::max);
+    assert!(last - first > 10.0 * dt, "failure times {times:?}");
+}
