@@ -158,14 +158,7 @@ fn halving_the_step_changes_a_regular_wave_response_by_under_a_thousandth_of_its
         cpu::run(&s, &RunOptions::default())
     };
     let (a, b) = (run("0.05"), run("0.025"));
-    for name in [
-        "PtfmSurge",
-        "PtfmSway",
-        "PtfmHeave",
-        "PtfmRoll",
-        "PtfmPitch",
-        "PtfmYaw",
-    ] {
+    for name in fowt::channels::PLATFORM_DOFS {
         let (x, y) = (
             a.record.column(name).unwrap(),
             b.record.column(name).unwrap(),

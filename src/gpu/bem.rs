@@ -17,7 +17,8 @@
 //! [`BRENT_ITERATIONS`] of the CPU solver, so control flow is uniform across lanes.
 
 use crate::gpu::buffers::{
-    compute_pipeline, entry, output_buffer, read_back, staging_for, storage, uniform,
+    check_binding_size, compute_pipeline, entry, output_buffer, read_back, staging_for, storage,
+    uniform, workgroups,
 };
 use crate::gpu::context::{GpuContext, GpuError};
 use crate::gpu::layout::{
@@ -342,35 +343,13 @@ impl BemKernel {
 /// The workgroup count of a batch of `n` realisations writing `element_records` element
 /// solutions, within the device limits.
 fn check_batch(ctx: &GpuContext, n: usize, element_records: usize) -> Result<u32, GpuError> {
-    let limits = ctx.limits();
-    let binding = limits
-        .max_storage_buffer_binding_size
-        .min(limits.max_buffer_size);
-    for (what, bytes) in [
-        ("input bytes", n * size_of::<BemInput>()),
-        (
-            "element output bytes",
-            element_records * size_of::<ElementOutput>(),
-        ),
-    ] {
-        if bytes as u64 > binding {
-            return Err(GpuError::BatchTooLarge {
-                what,
-                value: bytes as u64,
-                limit: binding,
-            });
-        }
-    }
-    let workgroups = n.div_ceil(WORKGROUP_SIZE as usize) as u64;
-    let max_groups = u64::from(limits.max_compute_workgroups_per_dimension);
-    if workgroups > max_groups {
-        return Err(GpuError::BatchTooLarge {
-            what: "workgroups",
-            value: workgroups,
-            limit: max_groups,
-        });
-    }
-    Ok(workgroups as u32)
+    check_binding_size(ctx, "input bytes", n * size_of::<BemInput>())?;
+    check_binding_size(
+        ctx,
+        "element output bytes",
+        element_records * size_of::<ElementOutput>(),
+    )?;
+    workgroups(ctx, n, WORKGROUP_SIZE)
 }
 
 #[cfg(test)]

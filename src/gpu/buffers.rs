@@ -145,3 +145,17 @@ pub fn check_binding_size(
     }
     Ok(())
 }
+
+/// The workgroup count of `n` invocations, `size` per workgroup, within the device's limit.
+pub fn workgroups(ctx: &GpuContext, n: usize, size: u32) -> Result<u32, GpuError> {
+    let groups = n.div_ceil(size as usize) as u64;
+    let limit = u64::from(ctx.limits().max_compute_workgroups_per_dimension);
+    if groups > limit {
+        return Err(GpuError::BatchTooLarge {
+            what: "workgroups",
+            value: groups,
+            limit,
+        });
+    }
+    Ok(groups as u32)
+}

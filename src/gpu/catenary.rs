@@ -8,7 +8,8 @@
 //! the CPU's warm start is not used), so control flow is uniform across lanes.
 
 use crate::gpu::buffers::{
-    compute_pipeline, entry, output_buffer, read_back, staging_for, storage, uniform,
+    check_binding_size, compute_pipeline, entry, output_buffer, read_back, staging_for, storage,
+    uniform, workgroups,
 };
 use crate::gpu::catenary_source;
 use crate::gpu::context::{GpuContext, GpuError};
@@ -167,27 +168,8 @@ impl CatenaryKernel {
 
     /// The pose count and workgroup count of a batch of `n` poses, within the device limits.
     fn check_batch(&self, ctx: &GpuContext, n: usize) -> Result<(u32, u32), GpuError> {
-        let limits = ctx.limits();
-        let binding = limits
-            .max_storage_buffer_binding_size
-            .min(limits.max_buffer_size);
-        let line_bytes = (n * self.line_count as usize * size_of::<LineOutput>()) as u64;
-        if line_bytes > binding {
-            return Err(GpuError::BatchTooLarge {
-                what: "line output bytes",
-                value: line_bytes,
-                limit: binding,
-            });
-        }
-        let workgroups = n.div_ceil(WORKGROUP_SIZE as usize) as u64;
-        let max_groups = u64::from(limits.max_compute_workgroups_per_dimension);
-        if workgroups > max_groups {
-            return Err(GpuError::BatchTooLarge {
-                what: "workgroups",
-                value: workgroups,
-                limit: max_groups,
-            });
-        }
-        Ok((n as u32, workgroups as u32))
+        let line_bytes = n * self.line_count as usize * size_of::<LineOutput>();
+        check_binding_size(ctx, "line output bytes", line_bytes)?;
+        Ok((n as u32, workgroups(ctx, n, WORKGROUP_SIZE)?))
     }
 }

@@ -21,7 +21,8 @@
 //! t ≤ 600 s): max force error 1.0e-6 of Σ|f_p| with this scheme, 4.9–5.4e-5 with ω t in f32.
 
 use crate::gpu::buffers::{
-    compute_pipeline, entry, output_buffer, read_back, staging_for, storage, uniform,
+    check_binding_size, compute_pipeline, entry, output_buffer, read_back, staging_for, storage,
+    uniform, workgroups,
 };
 use crate::gpu::context::{GpuContext, GpuError};
 use crate::gpu::layout::{
@@ -32,7 +33,6 @@ use crate::model::Environment;
 use crate::model::frame::Motion;
 use crate::model::morison::Morison;
 use crate::model::waves::{CurrentProfile, Sea, WaveComponent};
-use bytemuck::Pod;
 use nalgebra::Matrix6;
 use std::f64::consts::{PI, TAU};
 
@@ -125,7 +125,11 @@ impl SeaData {
         if components.is_empty() {
             components.push(WaveComponentGpu::default());
         }
-        check_binding(ctx, "wave component bytes", &components)?;
+        check_binding_size(
+            ctx,
+            "wave component bytes",
+            size_of_val(components.as_slice()),
+        )?;
         Ok(Self {
             seas: storage(&ctx.device, "seas", &sea_params),
             components: storage(&ctx.device, "wave components", &components),
@@ -238,16 +242,8 @@ impl MorisonKernel {
         if inputs.is_empty() {
             return Ok(Vec::new());
         }
-        check_binding(ctx, "input bytes", inputs)?;
-        let workgroups = inputs.len().div_ceil(WORKGROUP_SIZE as usize) as u64;
-        let max_groups = u64::from(ctx.limits().max_compute_workgroups_per_dimension);
-        if workgroups > max_groups {
-            return Err(GpuError::BatchTooLarge {
-                what: "workgroups",
-                value: workgroups,
-                limit: max_groups,
-            });
-        }
+        check_binding_size(ctx, "input bytes", size_of_val(inputs))?;
+        let workgroups = workgroups(ctx, inputs.len(), WORKGROUP_SIZE)?;
         let device = &ctx.device;
         let params = uniform(device, "morison params", &self.params);
         let input_buf = storage(device, "morison inputs", inputs);
@@ -269,7 +265,7 @@ impl MorisonKernel {
             pass.set_bind_group(0, &model, &[]);
             pass.set_bind_group(1, &io, &[]);
             pass.set_bind_group(2, &self.seas, &[]);
-            pass.dispatch_workgroups(workgroups as u32, 1, 1);
+            pass.dispatch_workgroups(workgroups, 1, 1);
         }
         let staging = staging_for(device, &mut encoder, &output);
         ctx.queue.submit([encoder.finish()]);
@@ -294,16 +290,4 @@ fn sea_gpu(sea: &Sea, first: u32) -> SeaGpu {
         current_sin: c.direction.sin() as f32,
         _pad0: 0,
     }
-}
-
-fn check_binding<T: Pod>(ctx: &GpuContext, what: &'static str, data: &[T]) -> Result<(), GpuError> {
-    let limits = ctx.limits();
-    let limit = limits
-        .max_storage_buffer_binding_size
-        .min(limits.max_buffer_size);
-    let value = size_of_val(data) as u64;
-    if value > limit {
-        return Err(GpuError::BatchTooLarge { what, value, limit });
-    }
-    Ok(())
 }

@@ -39,7 +39,7 @@ use crate::ensemble::{Realisation, del_reference_cycles};
 use crate::gpu::bem::RotorData;
 use crate::gpu::buffers::{
     check_binding_size, compute_pipeline_with, entry, output_buffer, read_back, readable_storage,
-    staging_for, storage, uniform,
+    staging_for, storage, uniform, workgroups,
 };
 use crate::gpu::catenary::gpu_lines;
 use crate::gpu::context::{GpuContext, GpuError};
@@ -543,7 +543,7 @@ impl Simulator<'_> {
             ],
         );
         let environment = group(2, "simulate environment", &environment_entries);
-        let workgroups = n.div_ceil(self.workgroup_size as usize) as u32;
+        let workgroups = workgroups(ctx, n, self.workgroup_size)?;
         let every = params.output_every as u64;
         let total = params.total_steps as u64;
         let iterations = 4 * total + total / every + 2;

@@ -4,7 +4,9 @@
 //! taken from `arrayLength` of the outputs), with its model's data resident in the other
 //! groups. The fused kernel binds the same model data in the same groups.
 
-use crate::gpu::buffers::{entry, output_buffer, read_back, staging_for, storage};
+use crate::gpu::buffers::{
+    check_binding_size, entry, output_buffer, read_back, staging_for, storage, workgroups,
+};
 use crate::gpu::context::{GpuContext, GpuError};
 use bytemuck::Pod;
 
@@ -93,26 +95,6 @@ impl Standalone {
 /// The workgroup count of `n` elements of at most `record` bytes each, within the device's
 /// binding size and workgroup limits.
 fn check_batch(ctx: &GpuContext, n: usize, record: usize) -> Result<u32, GpuError> {
-    let limits = ctx.limits();
-    let binding = limits
-        .max_storage_buffer_binding_size
-        .min(limits.max_buffer_size);
-    let bytes = (n * record) as u64;
-    if bytes > binding {
-        return Err(GpuError::BatchTooLarge {
-            what: "input or output bytes",
-            value: bytes,
-            limit: binding,
-        });
-    }
-    let workgroups = n.div_ceil(WORKGROUP_SIZE as usize) as u64;
-    let max_groups = u64::from(limits.max_compute_workgroups_per_dimension);
-    if workgroups > max_groups {
-        return Err(GpuError::BatchTooLarge {
-            what: "workgroups",
-            value: workgroups,
-            limit: max_groups,
-        });
-    }
-    Ok(workgroups as u32)
+    check_binding_size(ctx, "input or output bytes", n * record)?;
+    workgroups(ctx, n, WORKGROUP_SIZE)
 }
