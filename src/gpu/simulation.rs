@@ -414,168 +414,38 @@ struct Batch<'b> {
     kept: usize,
 }
 
+/// The buffers a batch writes and reads back.
+struct Outputs {
+    states: wgpu::Buffer,
+    stats: wgpu::Buffer,
+    turning: wgpu::Buffer,
+    meta: wgpu::Buffer,
+    series: wgpu::Buffer,
+    line_out: wgpu::Buffer,
+    bem_phi: wgpu::Buffer,
+}
+
 impl Simulator<'_> {
     /// Uploads, dispatches until the end and reads back.
     fn dispatch(&self, b: &Batch) -> Result<Readback, GpuError> {
-        let (ctx, pipeline) = (self.ctx, &self.pipeline);
-        let Batch {
-            scenario,
-            sys,
-            params,
-            starts,
-            seas: sea_data,
-            winds,
-            kept,
-        } = *b;
-        let device = &ctx.device;
-        let n = starts.len();
-        let rotor = RotorData::new(ctx, &sys.rotor, sys.environment.air_density)
-            .map_err(|e| GpuError::Model(e.to_string()))?;
-        let bem_params = uniform(device, "bem params", &rotor.params);
-        let morison_params = uniform(
-            device,
-            "morison params",
-            &MorisonParams::new(&sys.morison, &sys.environment, n),
-        );
-        let strips = strips(ctx, &sys.morison);
-        let mooring_params = uniform(
-            device,
-            "mooring params",
-            &Params::new(sys.mooring.lines.len(), n),
-        );
-        let lines = storage(device, "mooring lines", &gpu_lines(&sys.mooring)?);
-        let controller = uniform(
-            device,
-            "controller",
-            &ControllerGpu::new(&scenario.controller),
-        );
-        let sim = uniform(device, "sim params", params);
-        let fatigue: Vec<u32> = channels(sys.mooring.lines.len())
-            .iter()
-            .enumerate()
-            .filter(|(_, c)| c.fatigue)
-            .map(|(i, _)| i as u32)
-            .collect();
-        let fatigue_buf = storage(device, "fatigue channels", &fatigue);
-        let wind = WindTables::new(winds);
-        let wind_records = storage(device, "winds", &wind.winds);
-        let wind_samples = storage(device, "wind samples", &wind.samples);
-
-        let states: Vec<SimState> = starts.iter().map(|s| s.state).collect();
-        let states_buf = readable_storage(device, "states", &states);
-        let channels = params.channels as usize;
-        let fatigue_count = params.fatigue as usize;
-        let capacity = params.turning_capacity as usize;
-        let f32_bytes = size_of::<f32>();
-        for (what, bytes) in [
-            ("wind sample bytes", wind.samples.len() * f32_bytes),
-            (
-                "turning-point bytes",
-                n * fatigue_count * capacity * f32_bytes,
-            ),
-            (
-                "kept series bytes",
-                kept * params.samples as usize * channels * f32_bytes,
-            ),
-            ("statistics bytes", n * channels * size_of::<ChannelStats>()),
-        ] {
-            check_binding_size(ctx, what, bytes)?;
-        }
-        let stats = output_buffer::<ChannelStats>(device, "stats", n * channels);
-        let turning = output_buffer::<f32>(
-            device,
-            "turning points",
-            (n * fatigue_count * capacity).max(1),
-        );
-        let meta = output_buffer::<TurningMeta>(device, "turning meta", (n * fatigue_count).max(1));
-        let series = output_buffer::<f32>(
-            device,
-            "series",
-            (kept * params.samples as usize * channels).max(1),
-        );
-        let line_out = output_buffer::<LineOutput>(device, "line out", n * sys.mooring.lines.len());
-        let bem_phi = output_buffer::<f32>(
-            device,
-            "bem phi",
-            n * sys.rotor.num_blades * sys.rotor.elements.len(),
-        );
-        let mut model_entries = rotor.entries(&bem_params).to_vec();
-        model_entries.extend([
-            entry(5, &morison_params),
-            entry(6, &strips),
-            entry(7, &mooring_params),
-            entry(8, &lines),
-            entry(11, &controller),
-            entry(12, &sim),
-            entry(13, &fatigue_buf),
-        ]);
-        let hydrostatics = uniform(
-            device,
-            "hydrostatics",
-            &HydrostaticsParams::new(&sys.spar, &sys.environment),
-        );
-        let sections = storage(device, "spar sections", &spar_sections(&sys.spar));
-        model_entries.extend([entry(9, &hydrostatics), entry(10, &sections)]);
-        let mut environment_entries = sea_data.entries().to_vec();
-        environment_entries.extend([
-            entry(WINDS_BINDING, &wind_records),
-            entry(WIND_SAMPLES_BINDING, &wind_samples),
-        ]);
-        let group = |g: u32, label: &str, entries: &[wgpu::BindGroupEntry]| {
-            device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some(label),
-                layout: &pipeline.get_bind_group_layout(g),
-                entries,
-            })
-        };
-        let model = group(0, "simulate model", &model_entries);
-        let io = group(
+        let model = self.model_group(b)?;
+        let environment = self.environment_group(b)?;
+        let out = self.outputs(b)?;
+        let io = self.bind_group(
             1,
             "simulate io",
             &[
-                entry(0, &states_buf),
-                entry(1, &stats),
-                entry(2, &turning),
-                entry(3, &meta),
-                entry(4, &series),
-                entry(8, &line_out),
-                entry(9, &bem_phi),
+                entry(0, &out.states),
+                entry(1, &out.stats),
+                entry(2, &out.turning),
+                entry(3, &out.meta),
+                entry(4, &out.series),
+                entry(8, &out.line_out),
+                entry(9, &out.bem_phi),
             ],
         );
-        let environment = group(2, "simulate environment", &environment_entries);
-        let workgroups = workgroups(ctx, n, self.workgroup_size)?;
-        let every = params.output_every as u64;
-        let total = params.total_steps as u64;
-        let iterations = 4 * total + total / every + 2;
-        let dispatches = iterations.div_ceil(params.evaluations as u64);
-        let mut done = 0;
-        while done < dispatches {
-            let chunk = DISPATCHES_PER_SUBMIT.min(dispatches - done);
-            let mut encoder = device.create_command_encoder(&Default::default());
-            {
-                let mut pass = encoder.begin_compute_pass(&Default::default());
-                pass.set_pipeline(pipeline);
-                pass.set_bind_group(0, &model, &[]);
-                pass.set_bind_group(1, &io, &[]);
-                pass.set_bind_group(2, &environment, &[]);
-                for _ in 0..chunk {
-                    pass.dispatch_workgroups(workgroups, 1, 1);
-                }
-            }
-            ctx.queue.submit([encoder.finish()]);
-            done += chunk;
-        }
-        let mut encoder = device.create_command_encoder(&Default::default());
-        let staged = [&states_buf, &stats, &turning, &meta, &series]
-            .map(|b| staging_for(device, &mut encoder, b));
-        ctx.queue.submit([encoder.finish()]);
-        let readback = Readback {
-            states: read_back(ctx, &staged[0])?,
-            stats: read_back(ctx, &staged[1])?,
-            turning: read_back(ctx, &staged[2])?,
-            meta: read_back(ctx, &staged[3])?,
-            series: read_back(ctx, &staged[4])?,
-        };
+        self.advance(b, [&model, &io, &environment])?;
+        let readback = self.read(&out)?;
         if let Some((i, s)) = readback
             .states
             .iter()
@@ -583,12 +453,170 @@ impl Simulator<'_> {
             .find(|(_, s)| s.status != SIM_DONE && s.status != SIM_DIVERGED)
         {
             return Err(GpuError::Truncated {
-                realisation: starts[i].index,
+                realisation: b.starts[i].index,
                 step: s.step as u64,
-                steps: total,
+                steps: b.params.total_steps as u64,
             });
         }
         Ok(readback)
+    }
+
+    fn bind_group(
+        &self,
+        group: u32,
+        label: &str,
+        entries: &[wgpu::BindGroupEntry],
+    ) -> wgpu::BindGroup {
+        self.ctx
+            .device
+            .create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some(label),
+                layout: &self.pipeline.get_bind_group_layout(group),
+                entries,
+            })
+    }
+
+    /// The model group: every load model's data, the simulation parameters and the list of
+    /// fatigue channels.
+    fn model_group(&self, b: &Batch) -> Result<wgpu::BindGroup, GpuError> {
+        let (ctx, sys, n) = (self.ctx, b.sys, b.starts.len());
+        let device = &ctx.device;
+        let rotor = RotorData::new(ctx, &sys.rotor, sys.environment.air_density)
+            .map_err(|e| GpuError::Model(e.to_string()))?;
+        let bem_params = uniform(device, "bem params", &rotor.params);
+        let morison = MorisonParams::new(&sys.morison, &sys.environment, n);
+        let morison_params = uniform(device, "morison params", &morison);
+        let strips = strips(ctx, &sys.morison);
+        let mooring = Params::new(sys.mooring.lines.len(), n);
+        let mooring_params = uniform(device, "mooring params", &mooring);
+        let lines = storage(device, "mooring lines", &gpu_lines(&sys.mooring)?);
+        let hydrostatics = HydrostaticsParams::new(&sys.spar, &sys.environment);
+        let hydrostatics = uniform(device, "hydrostatics", &hydrostatics);
+        let sections = storage(device, "spar sections", &spar_sections(&sys.spar));
+        let controller = ControllerGpu::new(&b.scenario.controller);
+        let controller = uniform(device, "controller", &controller);
+        let sim = uniform(device, "sim params", b.params);
+        let fatigue: Vec<u32> = channels(sys.mooring.lines.len())
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| c.fatigue)
+            .map(|(i, _)| i as u32)
+            .collect();
+        let fatigue = storage(device, "fatigue channels", &fatigue);
+        let mut entries = rotor.entries(&bem_params).to_vec();
+        entries.extend([
+            entry(5, &morison_params),
+            entry(6, &strips),
+            entry(7, &mooring_params),
+            entry(8, &lines),
+            entry(9, &hydrostatics),
+            entry(10, &sections),
+            entry(11, &controller),
+            entry(12, &sim),
+            entry(13, &fatigue),
+        ]);
+        Ok(self.bind_group(0, "simulate model", &entries))
+    }
+
+    /// The environment group: the realisations' seas and wind records.
+    fn environment_group(&self, b: &Batch) -> Result<wgpu::BindGroup, GpuError> {
+        let device = &self.ctx.device;
+        let wind = WindTables::new(b.winds);
+        check_binding_size(
+            self.ctx,
+            "wind sample bytes",
+            size_of_val(wind.samples.as_slice()),
+        )?;
+        let records = storage(device, "winds", &wind.winds);
+        let samples = storage(device, "wind samples", &wind.samples);
+        let mut entries = b.seas.entries().to_vec();
+        entries.extend([
+            entry(WINDS_BINDING, &records),
+            entry(WIND_SAMPLES_BINDING, &samples),
+        ]);
+        Ok(self.bind_group(2, "simulate environment", &entries))
+    }
+
+    /// The realisations' states (uploaded) and the outputs and scratch the kernel fills.
+    fn outputs(&self, b: &Batch) -> Result<Outputs, GpuError> {
+        let (ctx, params, n) = (self.ctx, b.params, b.starts.len());
+        let device = &ctx.device;
+        let channels = params.channels as usize;
+        let fatigue = params.fatigue as usize;
+        let turning = n * fatigue * params.turning_capacity as usize;
+        let series = b.kept * params.samples as usize * channels;
+        for (what, bytes) in [
+            ("turning-point bytes", turning * size_of::<f32>()),
+            ("kept series bytes", series * size_of::<f32>()),
+            ("statistics bytes", n * channels * size_of::<ChannelStats>()),
+        ] {
+            check_binding_size(ctx, what, bytes)?;
+        }
+        let states: Vec<SimState> = b.starts.iter().map(|s| s.state).collect();
+        let elements = b.sys.rotor.num_blades * b.sys.rotor.elements.len();
+        // A binding may not be empty: one value's room where nothing is kept.
+        Ok(Outputs {
+            states: readable_storage(device, "states", &states),
+            stats: output_buffer::<ChannelStats>(device, "stats", n * channels),
+            turning: output_buffer::<f32>(device, "turning points", turning.max(1)),
+            meta: output_buffer::<TurningMeta>(device, "turning meta", (n * fatigue).max(1)),
+            series: output_buffer::<f32>(device, "series", series.max(1)),
+            line_out: output_buffer::<LineOutput>(
+                device,
+                "line out",
+                n * b.sys.mooring.lines.len(),
+            ),
+            bem_phi: output_buffer::<f32>(device, "bem phi", n * elements),
+        })
+    }
+
+    /// Dispatches until every realisation has had the loop iterations of the whole run:
+    /// four stages a step, one per output sample and one to finish.
+    fn advance(&self, b: &Batch, groups: [&wgpu::BindGroup; 3]) -> Result<(), GpuError> {
+        let ctx = self.ctx;
+        let workgroups = workgroups(ctx, b.starts.len(), self.workgroup_size)?;
+        let total = b.params.total_steps as u64;
+        let iterations = 4 * total + total / b.params.output_every as u64 + 2;
+        let dispatches = iterations.div_ceil(b.params.evaluations as u64);
+        let mut done = 0;
+        while done < dispatches {
+            let chunk = DISPATCHES_PER_SUBMIT.min(dispatches - done);
+            let mut encoder = ctx.device.create_command_encoder(&Default::default());
+            {
+                let mut pass = encoder.begin_compute_pass(&Default::default());
+                pass.set_pipeline(&self.pipeline);
+                for (g, group) in groups.iter().enumerate() {
+                    pass.set_bind_group(g as u32, *group, &[]);
+                }
+                for _ in 0..chunk {
+                    pass.dispatch_workgroups(workgroups, 1, 1);
+                }
+            }
+            ctx.queue.submit([encoder.finish()]);
+            done += chunk;
+        }
+        Ok(())
+    }
+
+    fn read(&self, out: &Outputs) -> Result<Readback, GpuError> {
+        let ctx = self.ctx;
+        let mut encoder = ctx.device.create_command_encoder(&Default::default());
+        let [states, stats, turning, meta, series] = [
+            &out.states,
+            &out.stats,
+            &out.turning,
+            &out.meta,
+            &out.series,
+        ]
+        .map(|b| staging_for(&ctx.device, &mut encoder, b));
+        ctx.queue.submit([encoder.finish()]);
+        Ok(Readback {
+            states: read_back(ctx, &states)?,
+            stats: read_back(ctx, &stats)?,
+            turning: read_back(ctx, &turning)?,
+            meta: read_back(ctx, &meta)?,
+            series: read_back(ctx, &series)?,
+        })
     }
 }
 
