@@ -59,6 +59,7 @@ fn main() {
         chans.len(),
         chans.iter().filter(|c| c.fatigue).count(),
         s.mooring.lines.len(),
+        s.rotor.num_blades * s.rotor.elements.len(),
         sea.components.len(),
         wind.speeds.len(),
         TURNING_CAPACITY,

@@ -120,10 +120,51 @@ fn trajectories(sim: &Simulator, seed: u64) {
         println!("60 s {channel}: max error / range {worst:.3e}");
         assert!(worst <= 1e-3, "{channel}: {worst:e} of the range");
     }
+    // Damage-equivalent loads from the device's turning points against rainflow on the CPU's
+    // f64 series: the histories lie within 1e-3 of their range of each other, so each cycle's
+    // range moves by at most 2e-3 of the largest; 1e-2 leaves a margin for a cycle that the
+    // two sides pair differently at a near-tie.
+    let mut worst: f64 = 0.0;
+    for (g, c) in gpu.iter().zip(&cpu) {
+        for (dg, dc) in g.dels.iter().flatten().zip(c.dels.iter().flatten()) {
+            worst = worst.max((dg - dc).abs() / dc.abs());
+        }
+    }
+    println!("60 s DELs: max relative error {worst:.3e}");
+    assert!(worst <= 1e-2, "DELs: {worst:e}");
+}
+
+/// A turning-point buffer too small for its history is flagged: the channel's DELs are NaN,
+/// never those of a truncated history; a buffer that held its history gives the same DELs as
+/// a roomy one, and the statistics are untouched. Eight points cannot hold ten seconds of the
+/// blade-root and tower-base moments (once-per-revolution gravity and 3P: ≥ 4 reversals a
+/// second), the first two fatigue channels.
+fn turning_overflow(sim: &Simulator, seed: u64) {
+    let s = load_case(10.0, 0.1, seed);
+    let small = GpuSettings {
+        turning_capacity: 8,
+        ..GpuSettings::default()
+    };
+    let indices = [0, 1];
+    let cramped = sim.run(&s, &indices, &[], &small).expect("GPU run");
+    let roomy = sim
+        .run(&s, &indices, &[], &GpuSettings::default())
+        .expect("GPU run");
+    for (a, b) in cramped.iter().zip(&roomy) {
+        assert_eq!(a.stats, b.stats);
+        assert!(
+            a.dels[..2].iter().flatten().all(|d| d.is_nan()),
+            "{:?}",
+            a.dels
+        );
+        for (da, db) in a.dels.iter().flatten().zip(b.dels.iter().flatten()) {
+            assert!(db.is_finite() && (da.is_nan() || da == db), "{da} vs {db}");
+        }
+    }
 }
 
 #[test]
-fn one_step_and_sixty_second_trajectories_match_the_cpu() {
+fn one_step_sixty_second_trajectories_and_dels_match_the_cpu() {
     let _runtime = RuntimeDir::set("gpu_parity_step");
     let Some(ctx) = context() else { return };
     let seed = seed();
@@ -131,4 +172,5 @@ fn one_step_and_sixty_second_trajectories_match_the_cpu() {
     let sim = Simulator::new(&ctx);
     one_step(&sim, seed);
     trajectories(&sim, seed);
+    turning_overflow(&sim, seed);
 }

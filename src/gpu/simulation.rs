@@ -43,7 +43,6 @@ use crate::gpu::buffers::{
 };
 use crate::gpu::catenary::gpu_lines;
 use crate::gpu::context::{GpuContext, GpuError};
-
 use crate::gpu::hydrostatics::spar_sections;
 use crate::gpu::layout::{
     ChannelStats, ControllerGpu, HydrostaticsParams, LineOutput, MassGpu, MorisonParams, Params,
@@ -109,17 +108,21 @@ pub fn trips_per_evaluation(s: &Scenario, components: usize) -> u64 {
     bem + morison + catenary + hydrostatics + sample + 500
 }
 
-/// Device bytes one realisation needs (its series not counted), for `components` wave
-/// components, a wind record of `wind_samples` and `fatigue` channels.
+/// Device bytes one realisation needs (its series not counted): its state, statistics of
+/// `channels`, turning points of `fatigue` channels, the mooring scratch of `lines`, the BEM
+/// warm start of `blade_elements`, `components` wave components and a wind record of
+/// `wind_samples`.
 pub fn memory_per_realisation(
     channels: usize,
     fatigue: usize,
     lines: usize,
+    blade_elements: usize,
     components: usize,
     wind_samples: usize,
     turning_capacity: usize,
 ) -> usize {
     size_of::<SimState>()
+        + blade_elements * size_of::<f32>()
         + channels * size_of::<ChannelStats>()
         + fatigue * (turning_capacity * size_of::<f32>() + size_of::<TurningMeta>())
         + lines * size_of::<LineOutput>()
