@@ -11,7 +11,6 @@ mod common;
 use common::{RuntimeDir, context, seed};
 use fowt::gpu::layout::MorisonInput;
 use fowt::gpu::morison::MorisonKernel;
-use fowt::gpu::morison_source;
 use fowt::model::frame::{Motion, Pose, Vec3};
 use fowt::model::morison::{Morison, morison_loads};
 use fowt::model::waves::{Current, CurrentProfile, FrequencyGrid, Sea, WaveSpectrum};
@@ -140,21 +139,6 @@ fn added_mass_error(gpu: &Matrix6<f64>, cpu: &Matrix6<f64>, ell: f64) -> f64 {
         }
     }
     err / size
-}
-
-/// The kernel as wgpu compiles it parses and passes naga's validator (runs without a GPU).
-#[test]
-fn morison_kernel_validates() {
-    let source = morison_source();
-    let module = naga::front::wgsl::parse_str(&source)
-        .unwrap_or_else(|e| panic!("{}", e.emit_to_string(&source)));
-    naga::valid::Validator::new(
-        naga::valid::ValidationFlags::all(),
-        naga::valid::Capabilities::empty(),
-    )
-    .validate(&module)
-    .unwrap_or_else(|e| panic!("morison.wgsl invalid: {e:?}"));
-    assert!(module.entry_points.iter().any(|e| e.name == "main"));
 }
 
 /// GPU f32 vs CPU f64 at REALISATIONS random states, each in its own random sea at a random

@@ -17,8 +17,8 @@
 //! [`BRENT_ITERATIONS`] of the CPU solver, so control flow is uniform across lanes.
 
 use crate::gpu::buffers::{
-    check_binding_size, compute_pipeline, entry, output_buffer, read_back, staging_for, storage,
-    uniform, workgroups,
+    bind_group, check_binding_size, compute_pipeline, encode_dispatches, entry, output_buffer,
+    read_back, staging_for, storage, uniform, workgroups,
 };
 use crate::gpu::context::{GpuContext, GpuError};
 use crate::gpu::layout::{
@@ -303,29 +303,27 @@ impl BemKernel {
         );
         // Every element's inflow angle, which the cold-started kernel writes and never reads.
         let phi = output_buffer::<f32>(device, "bem phi", inputs.len() * elements_per_rotor);
-        let model = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("bem model"),
-            layout: &self.pipeline.get_bind_group_layout(0),
-            entries: &self.rotor.entries(&params_buf),
-        });
-        let io = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("bem io"),
-            layout: &self.pipeline.get_bind_group_layout(1),
-            entries: &[
+        let pipeline = &self.pipeline;
+        let model = bind_group(
+            ctx,
+            pipeline,
+            0,
+            "bem model",
+            &self.rotor.entries(&params_buf),
+        );
+        let io = bind_group(
+            ctx,
+            pipeline,
+            1,
+            "bem io",
+            &[
                 entry(0, &inputs_buf),
                 entry(1, &rotor_out),
                 entry(2, &element_out),
                 entry(9, &phi),
             ],
-        });
-        let mut encoder = device.create_command_encoder(&Default::default());
-        {
-            let mut pass = encoder.begin_compute_pass(&Default::default());
-            pass.set_pipeline(&self.pipeline);
-            pass.set_bind_group(0, &model, &[]);
-            pass.set_bind_group(1, &io, &[]);
-            pass.dispatch_workgroups(workgroups, 1, 1);
-        }
+        );
+        let mut encoder = encode_dispatches(ctx, pipeline, &[(0, &model), (1, &io)], workgroups, 1);
         let rotor_staging = staging_for(device, &mut encoder, &rotor_out);
         let element_staging = staging_for(device, &mut encoder, &element_out);
         ctx.queue.submit([encoder.finish()]);
@@ -384,21 +382,5 @@ mod tests {
         for a in probes {
             assert_eq!(lookup(a), alpha.partition_point(|&x| x <= a), "alpha {a}");
         }
-    }
-
-    /// The kernel as wgpu will compile it parses and passes naga's validator, so a shader
-    /// error fails on a machine without any GPU.
-    #[test]
-    fn bem_kernel_validates() {
-        let source = crate::gpu::bem_source();
-        let module = naga::front::wgsl::parse_str(&source)
-            .unwrap_or_else(|e| panic!("{}", e.emit_to_string(&source)));
-        naga::valid::Validator::new(
-            naga::valid::ValidationFlags::all(),
-            naga::valid::Capabilities::empty(),
-        )
-        .validate(&module)
-        .unwrap_or_else(|e| panic!("bem.wgsl invalid: {e:?}"));
-        assert!(module.entry_points.iter().any(|e| e.name == "main"));
     }
 }

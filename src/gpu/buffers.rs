@@ -159,3 +159,42 @@ pub fn workgroups(ctx: &GpuContext, n: usize, size: u32) -> Result<u32, GpuError
     }
     Ok(groups as u32)
 }
+
+/// A bind group of `pipeline`'s group `group` (its layout derived from the shader).
+pub fn bind_group(
+    ctx: &GpuContext,
+    pipeline: &wgpu::ComputePipeline,
+    group: u32,
+    label: &str,
+    entries: &[wgpu::BindGroupEntry<'_>],
+) -> wgpu::BindGroup {
+    ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some(label),
+        layout: &pipeline.get_bind_group_layout(group),
+        entries,
+    })
+}
+
+/// An encoder holding `dispatches` dispatches of `workgroups` workgroups of `pipeline` with
+/// the `(group index, bind group)` pairs of `groups` bound; the caller adds its copies and
+/// submits it.
+pub fn encode_dispatches(
+    ctx: &GpuContext,
+    pipeline: &wgpu::ComputePipeline,
+    groups: &[(u32, &wgpu::BindGroup)],
+    workgroups: u32,
+    dispatches: u64,
+) -> wgpu::CommandEncoder {
+    let mut encoder = ctx.device.create_command_encoder(&Default::default());
+    {
+        let mut pass = encoder.begin_compute_pass(&Default::default());
+        pass.set_pipeline(pipeline);
+        for &(index, group) in groups {
+            pass.set_bind_group(index, group, &[]);
+        }
+        for _ in 0..dispatches {
+            pass.dispatch_workgroups(workgroups, 1, 1);
+        }
+    }
+    encoder
+}

@@ -8,8 +8,8 @@
 //! the CPU's warm start is not used), so control flow is uniform across lanes.
 
 use crate::gpu::buffers::{
-    check_binding_size, compute_pipeline, entry, output_buffer, read_back, staging_for, storage,
-    uniform, workgroups,
+    bind_group, check_binding_size, compute_pipeline, encode_dispatches, entry, output_buffer,
+    read_back, staging_for, storage, uniform, workgroups,
 };
 use crate::gpu::catenary_source;
 use crate::gpu::context::{GpuContext, GpuError};
@@ -134,28 +134,16 @@ impl CatenaryKernel {
         let poses_buf = storage(device, "poses", poses);
         let line_out = output_buffer::<LineOutput>(device, "line out", poses.len() * line_count);
         let wrench_out = output_buffer::<WrenchOutput>(device, "wrench out", poses.len());
-        let model = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("catenary model"),
-            layout: &self.pipeline.get_bind_group_layout(0),
-            entries: &[entry(7, &params_buf), entry(8, &self.lines)],
-        });
-        let io = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("catenary io"),
-            layout: &self.pipeline.get_bind_group_layout(1),
-            entries: &[
-                entry(0, &poses_buf),
-                entry(1, &wrench_out),
-                entry(8, &line_out),
-            ],
-        });
-        let mut encoder = device.create_command_encoder(&Default::default());
-        {
-            let mut pass = encoder.begin_compute_pass(&Default::default());
-            pass.set_pipeline(&self.pipeline);
-            pass.set_bind_group(0, &model, &[]);
-            pass.set_bind_group(1, &io, &[]);
-            pass.dispatch_workgroups(workgroups, 1, 1);
-        }
+        let pipeline = &self.pipeline;
+        let model_entries = [entry(7, &params_buf), entry(8, &self.lines)];
+        let model = bind_group(ctx, pipeline, 0, "catenary model", &model_entries);
+        let io_entries = [
+            entry(0, &poses_buf),
+            entry(1, &wrench_out),
+            entry(8, &line_out),
+        ];
+        let io = bind_group(ctx, pipeline, 1, "catenary io", &io_entries);
+        let mut encoder = encode_dispatches(ctx, pipeline, &[(0, &model), (1, &io)], workgroups, 1);
         let line_staging = staging_for(device, &mut encoder, &line_out);
         let wrench_staging = staging_for(device, &mut encoder, &wrench_out);
         ctx.queue.submit([encoder.finish()]);

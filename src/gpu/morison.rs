@@ -21,8 +21,8 @@
 //! t ≤ 600 s): max force error 1.0e-6 of Σ|f_p| with this scheme, 4.9–5.4e-5 with ω t in f32.
 
 use crate::gpu::buffers::{
-    check_binding_size, compute_pipeline, entry, output_buffer, read_back, staging_for, storage,
-    uniform, workgroups,
+    bind_group, check_binding_size, compute_pipeline, encode_dispatches, entry, output_buffer,
+    read_back, staging_for, storage, uniform, workgroups,
 };
 use crate::gpu::context::{GpuContext, GpuError};
 use crate::gpu::layout::{
@@ -205,11 +205,7 @@ impl MorisonKernel {
             });
         }
         let pipeline = compute_pipeline(ctx, "morison", &morison_source());
-        let sea_group = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("seas"),
-            layout: &pipeline.get_bind_group_layout(2),
-            entries: &sea_data.entries(),
-        });
+        let sea_group = bind_group(ctx, &pipeline, 2, "seas", &sea_data.entries());
         Ok(Self {
             pipeline,
             params: MorisonParams::new(morison, env, seas.len()),
@@ -248,25 +244,13 @@ impl MorisonKernel {
         let params = uniform(device, "morison params", &self.params);
         let input_buf = storage(device, "morison inputs", inputs);
         let output = output_buffer::<MorisonOutput>(device, "morison outputs", inputs.len());
-        let model = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("morison model"),
-            layout: &self.pipeline.get_bind_group_layout(0),
-            entries: &[entry(5, &params), entry(6, &self.strips)],
-        });
-        let io = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("morison io"),
-            layout: &self.pipeline.get_bind_group_layout(1),
-            entries: &[entry(0, &input_buf), entry(1, &output)],
-        });
-        let mut encoder = device.create_command_encoder(&Default::default());
-        {
-            let mut pass = encoder.begin_compute_pass(&Default::default());
-            pass.set_pipeline(&self.pipeline);
-            pass.set_bind_group(0, &model, &[]);
-            pass.set_bind_group(1, &io, &[]);
-            pass.set_bind_group(2, &self.seas, &[]);
-            pass.dispatch_workgroups(workgroups, 1, 1);
-        }
+        let pipeline = &self.pipeline;
+        let model_entries = [entry(5, &params), entry(6, &self.strips)];
+        let model = bind_group(ctx, pipeline, 0, "morison model", &model_entries);
+        let io_entries = [entry(0, &input_buf), entry(1, &output)];
+        let io = bind_group(ctx, pipeline, 1, "morison io", &io_entries);
+        let groups = [(0, &model), (1, &io), (2, &self.seas)];
+        let mut encoder = encode_dispatches(ctx, pipeline, &groups, workgroups, 1);
         let staging = staging_for(device, &mut encoder, &output);
         ctx.queue.submit([encoder.finish()]);
         read_back(ctx, &staging)

@@ -38,8 +38,8 @@ use crate::ensemble::study::{self, Sampled};
 use crate::ensemble::{Realisation, del_reference_cycles};
 use crate::gpu::bem::RotorData;
 use crate::gpu::buffers::{
-    check_binding_size, compute_pipeline_with, entry, output_buffer, read_back, readable_storage,
-    staging_for, storage, uniform, workgroups,
+    bind_group, check_binding_size, compute_pipeline_with, encode_dispatches, entry, output_buffer,
+    read_back, readable_storage, staging_for, storage, uniform, workgroups,
 };
 use crate::gpu::catenary::gpu_lines;
 use crate::gpu::context::{GpuContext, GpuError};
@@ -447,7 +447,7 @@ impl Simulator<'_> {
                 entry(9, &out.bem_phi),
             ],
         );
-        self.advance(b, [&model, &io, &environment])?;
+        self.advance(b, [(0, &model), (1, &io), (2, &environment)])?;
         let readback = self.read(&out)?;
         if let Some((i, s)) = readback
             .states
@@ -470,13 +470,7 @@ impl Simulator<'_> {
         label: &str,
         entries: &[wgpu::BindGroupEntry],
     ) -> wgpu::BindGroup {
-        self.ctx
-            .device
-            .create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some(label),
-                layout: &self.pipeline.get_bind_group_layout(group),
-                entries,
-            })
+        bind_group(self.ctx, &self.pipeline, group, label, entries)
     }
 
     /// The model group: every load model's data, the simulation parameters and the list of
@@ -575,7 +569,7 @@ impl Simulator<'_> {
 
     /// Dispatches until every realisation has had the loop iterations of the whole run:
     /// four stages a step, one per output sample and one to finish.
-    fn advance(&self, b: &Batch, groups: [&wgpu::BindGroup; 3]) -> Result<(), GpuError> {
+    fn advance(&self, b: &Batch, groups: [(u32, &wgpu::BindGroup); 3]) -> Result<(), GpuError> {
         let ctx = self.ctx;
         let workgroups = workgroups(ctx, b.starts.len(), self.workgroup_size)?;
         let total = b.params.total_steps as u64;
@@ -584,17 +578,7 @@ impl Simulator<'_> {
         let mut done = 0;
         while done < dispatches {
             let chunk = DISPATCHES_PER_SUBMIT.min(dispatches - done);
-            let mut encoder = ctx.device.create_command_encoder(&Default::default());
-            {
-                let mut pass = encoder.begin_compute_pass(&Default::default());
-                pass.set_pipeline(&self.pipeline);
-                for (g, group) in groups.iter().enumerate() {
-                    pass.set_bind_group(g as u32, *group, &[]);
-                }
-                for _ in 0..chunk {
-                    pass.dispatch_workgroups(workgroups, 1, 1);
-                }
-            }
+            let encoder = encode_dispatches(ctx, &self.pipeline, &groups, workgroups, chunk);
             ctx.queue.submit([encoder.finish()]);
             done += chunk;
         }

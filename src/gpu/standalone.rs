@@ -5,7 +5,8 @@
 //! groups. The fused kernel binds the same model data in the same groups.
 
 use crate::gpu::buffers::{
-    check_binding_size, entry, output_buffer, read_back, staging_for, storage, workgroups,
+    bind_group, check_binding_size, compute_pipeline, encode_dispatches, entry, output_buffer,
+    read_back, staging_for, storage, workgroups,
 };
 use crate::gpu::context::{GpuContext, GpuError};
 use bytemuck::Pod;
@@ -26,23 +27,9 @@ impl Standalone {
     /// Compiles `source` (complete, with its entry point `main`); the bind group layouts are
     /// derived from the shader.
     pub(crate) fn new(ctx: &GpuContext, label: &str, source: String) -> Self {
-        let module = ctx
-            .device
-            .create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some(label),
-                source: wgpu::ShaderSource::Wgsl(source.into()),
-            });
-        let pipeline = ctx
-            .device
-            .create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-                label: Some(label),
-                layout: None,
-                module: &module,
-                entry_point: Some("main"),
-                compilation_options: Default::default(),
-                cache: None,
-            });
-        Self { pipeline }
+        Self {
+            pipeline: compute_pipeline(ctx, label, &source),
+        }
     }
 
     /// A bind group of `group` holding `entries` (resident model data).
@@ -52,11 +39,7 @@ impl Standalone {
         group: u32,
         entries: &[wgpu::BindGroupEntry<'_>],
     ) -> wgpu::BindGroup {
-        ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: None,
-            layout: &self.pipeline.get_bind_group_layout(group),
-            entries,
-        })
+        bind_group(ctx, &self.pipeline, group, "standalone", entries)
     }
 
     /// One output per element of `inputs`, with the bind groups `resident` (group index, bind
@@ -76,16 +59,9 @@ impl Standalone {
         let input = storage(device, "standalone inputs", inputs);
         let output = output_buffer::<O>(device, "standalone outputs", inputs.len());
         let io = self.bind_group(ctx, IO_GROUP, &[entry(0, &input), entry(1, &output)]);
-        let mut encoder = device.create_command_encoder(&Default::default());
-        {
-            let mut pass = encoder.begin_compute_pass(&Default::default());
-            pass.set_pipeline(&self.pipeline);
-            for &(group, bind_group) in resident {
-                pass.set_bind_group(group, bind_group, &[]);
-            }
-            pass.set_bind_group(IO_GROUP, &io, &[]);
-            pass.dispatch_workgroups(workgroups, 1, 1);
-        }
+        let mut groups = resident.to_vec();
+        groups.push((IO_GROUP, &io));
+        let mut encoder = encode_dispatches(ctx, &self.pipeline, &groups, workgroups, 1);
         let staging = staging_for(device, &mut encoder, &output);
         ctx.queue.submit([encoder.finish()]);
         read_back(ctx, &staging)
