@@ -15,9 +15,6 @@
 @group(0) @binding(3) var<storage, read> polar_rows: array<PolarRow>;
 @group(0) @binding(4) var<storage, read> polar_bins: array<u32>;
 
-const PI: f32 = 3.14159265358979;
-const TWO_PI: f32 = 6.28318530717959;
-
 // Coefficients at one angle of attack.
 struct Coefficients {
     cl: f32,

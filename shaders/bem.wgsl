@@ -23,8 +23,6 @@
 // the next solve (zero, outside the windmill region, starts cold).
 @group(1) @binding(9) var<storage, read_write> bem_phi: array<f32>;
 
-const FRAC_PI_2: f32 = 1.57079632679490;
-const FRAC_PI_4: f32 = 0.78539816339745;
 // Distance of the bracket ends from the singular angles 0 and π (Ning 2014 §3, CCBlade).
 const PHI_EPSILON: f32 = 1.0e-6;
 const F32_EPSILON: f32 = 1.1920929e-7;

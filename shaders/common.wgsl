@@ -80,6 +80,12 @@ const LINE_OK: u32 = 0u;
 const LINE_NOT_CONVERGED: u32 = 1u;
 const LINE_INVALID_GEOMETRY: u32 = 2u;
 
+// π and its multiples, shared by every model file.
+const PI: f32 = 3.14159265358979;
+const TWO_PI: f32 = 6.28318530717959;
+const FRAC_PI_2: f32 = 1.57079632679490;
+const FRAC_PI_4: f32 = 0.78539816339745;
+
 // Body → inertial rotation of `Pose::from_dofs` applied to a body vector:
 // R = Rz(yaw) Ry(pitch) Rx(roll), the model paper's eq. 17–18.
 fn rotate_body_to_inertial(angles: vec3<f32>, p: vec3<f32>) -> vec3<f32> {

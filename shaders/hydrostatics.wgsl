@@ -49,9 +49,6 @@ const HS_BAND_NODES = array<vec2<f32>, 5>(
 // 3-point Gauss–Legendre node sqrt(3/5) (weights 5/9, 8/9, 5/9).
 const HS_GAUSS3_NODE: f32 = 0.7745966692;
 
-// pi/4: the disc area is (pi/4) D².
-const HS_QUARTER_PI: f32 = 0.7853981634;
-
 // The free-surface plane seen from the body axis: the disc at axial position s has its
 // centre −(z0 + s cos α) below the plane and spans ± r sin α vertically.
 struct HsCut {
@@ -119,7 +116,7 @@ fn hs_submerged(s_full: f32) -> HsMoments {
             let s = mid + half * f32(k - 1) * HS_GAUSS3_NODE;
             let w = select(5.0 / 9.0, 8.0 / 9.0, k == 1);
             let d = hs_diameter(i, s);
-            let da = w * half * HS_QUARTER_PI * d * d;
+            let da = w * half * FRAC_PI_4 * d * d;
             piece.volume += da;
             piece.axial += da * s;
         }

@@ -38,7 +38,6 @@ struct Time {
 // 2 pi split so that n * TAU_HI is exact for |n| < 2^16 (TAU_HI = 201/32 has 8 bits).
 const TAU_HI: f32 = 6.28125;
 const TAU_LO: f32 = 0.0019353071795864769;
-const TAU: f32 = 6.2831853071795864769;
 
 // The high word of the 64-bit product a * b, from 16-bit halves (WGSL has no mulhi).
 fn mul_hi(a: u32, b: u32) -> u32 {
@@ -61,8 +60,8 @@ fn time_turns(c: WaveComponentGpu, step: u32) -> f32 {
 
 // theta = k s - omega t + phi (s the distance along the heading), reduced to [-pi, pi].
 fn phase(c: WaveComponentGpu, along: f32, time: Time) -> f32 {
-    let theta = c.k * along + c.phase - TAU * time_turns(c, time.step) - c.omega * time.remainder;
-    let n = round(theta / TAU);
+    let theta = c.k * along + c.phase - TWO_PI * time_turns(c, time.step) - c.omega * time.remainder;
+    let n = round(theta / TWO_PI);
     return theta - n * TAU_HI - n * TAU_LO;
 }
 
