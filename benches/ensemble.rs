@@ -6,14 +6,17 @@
 //!
 //! `cargo bench --bench ensemble`; `FOWT_BENCH_N=64,256,1024` (default 64,256) sets the
 //! ensemble sizes, `FOWT_BENCH_SECONDS` (default 20) the simulated time of each realisation,
-//! `FOWT_BENCH_BACKENDS=cpu1,cpu,gpu` (default all three) what runs, `FOWT_BENCH_WORKGROUP`
-//! the GPU's invocations per workgroup (default: the adapter's, see `Simulator::new`). Each case runs once: an
-//! ensemble is long enough to average out the machine's noise.
+//! `FOWT_BENCH_BACKENDS=cpu1,cpu,gpu` (default all three) what runs: `gpu` is the adapter's
+//! default decomposition (`Decomposition::for_adapter`), `gpu-thread:8` one invocation per
+//! realisation, 8 per workgroup, `gpu-workgroup:64` a workgroup of 64 lanes per realisation.
+//! Each case runs once: an ensemble is long enough to average out the machine's noise.
 
 use fowt::channels::channels;
 use fowt::ensemble::run_cpu;
 use fowt::gpu::GpuContext;
-use fowt::gpu::simulation::{GpuSettings, Simulator, TURNING_CAPACITY, memory_per_realisation};
+use fowt::gpu::simulation::{
+    Decomposition, GpuSettings, Simulator, TURNING_CAPACITY, memory_per_realisation,
+};
 use fowt::scenario::{self, Scenario};
 use std::path::Path;
 use std::time::Instant;
@@ -74,31 +77,16 @@ fn main() {
     );
     let ctx = backends
         .iter()
-        .any(|b| b == "gpu")
+        .any(|b| b.starts_with("gpu"))
         .then(|| GpuContext::from_env().expect("GPU adapter"));
     if let Some(ctx) = &ctx {
         println!("adapter: {}", ctx.adapter);
     }
-    let simulator = ctx
-        .as_ref()
-        .map(|ctx| match std::env::var("FOWT_BENCH_WORKGROUP") {
-            Ok(size) => {
-                Simulator::with_workgroup_size(ctx, size.parse().expect("FOWT_BENCH_WORKGROUP"))
-            }
-            Err(_) => Simulator::new(ctx),
-        });
-    if let Some(simulator) = &simulator {
-        // The driver compiles the kernel at its first dispatch: not part of the throughput.
-        let step = load_case(s.simulation.dt);
-        let started = Instant::now();
-        simulator
-            .run(&step, &[0], &[], &GpuSettings::default())
-            .expect("GPU warm-up");
-        println!(
-            "kernel compiled and first dispatch: {:.1} s",
-            started.elapsed().as_secs_f64()
-        );
-    }
+    let simulators: Vec<(&str, Simulator)> = backends
+        .iter()
+        .filter_map(|b| Some((b.as_str(), decomposition(b, ctx.as_ref()?)?)))
+        .map(|(b, d)| (b, warmed_up(ctx.as_ref().expect("adapter"), d, &s)))
+        .collect();
     println!("threads: {}", rayon::current_num_threads());
     for &n in &sizes {
         let indices: Vec<u64> = (0..n).collect();
@@ -115,8 +103,11 @@ fn main() {
                 "cpu" => {
                     std::hint::black_box(run_cpu(&s, &indices, &[]));
                 }
-                "gpu" => {
-                    let simulator = simulator.as_ref().expect("simulator");
+                gpu if gpu.starts_with("gpu") => {
+                    let (_, simulator) = simulators
+                        .iter()
+                        .find(|(b, _)| *b == gpu)
+                        .expect("simulator");
                     std::hint::black_box(
                         simulator
                             .run(&s, &indices, &[], &GpuSettings::default())
@@ -127,9 +118,38 @@ fn main() {
             }
             let wall = started.elapsed().as_secs_f64();
             println!(
-                "N = {n:6} {backend:>4}: {:10.1} realisation-s per wall s ({wall:.2} s wall)",
+                "N = {n:6} {backend:>16}: {:10.1} realisation-s per wall s ({wall:.2} s wall)",
                 n as f64 * seconds / wall
             );
         }
     }
+}
+
+/// The GPU decomposition a backend name asks for (`None` for a CPU backend).
+fn decomposition(backend: &str, ctx: &GpuContext) -> Option<Decomposition> {
+    let size = |spec: &str| spec.parse().expect("FOWT_BENCH_BACKENDS: gpu-…:<integer>");
+    match backend.split_once(':') {
+        _ if backend == "gpu" => Some(Decomposition::for_adapter(ctx)),
+        Some(("gpu-thread", n)) => Some(Decomposition::Thread {
+            workgroup_size: size(n),
+        }),
+        Some(("gpu-workgroup", n)) => Some(Decomposition::Workgroup { lanes: size(n) }),
+        _ => None,
+    }
+}
+
+/// A simulator for `d`, its kernel compiled and dispatched once: the driver compiles at the
+/// first dispatch, which is not part of the throughput.
+fn warmed_up<'a>(ctx: &'a GpuContext, d: Decomposition, s: &Scenario) -> Simulator<'a> {
+    let simulator = Simulator::with_decomposition(ctx, d);
+    let step = load_case(s.simulation.dt);
+    let started = Instant::now();
+    simulator
+        .run(&step, &[0], &[], &GpuSettings::default())
+        .expect("GPU warm-up");
+    println!(
+        "{d}: kernel compiled and first dispatch {:.1} s",
+        started.elapsed().as_secs_f64()
+    );
+    simulator
 }

@@ -468,48 +468,91 @@ struct RotorLoads {
     root_tangential: f32,
 }
 
-// Aerodynamic loads of the rotor of realisation `r`: the element forces summed into thrust
-// and torque about x_s and into the wrench about the displaced PRP in inertial axes. Each
-// element's inflow angle goes to `bem_phi`; with `warm`, the solve starts from the one there
+// The sums over a share of a rotor's elements (`rotor_sum`): force and moment about the
+// displaced PRP in body axes, thrust and torque about x_s, blade 1's root sums, Brent counts.
+// Every term is a plain sum, so shares add (`rotor_sum_add`) in any grouping.
+struct RotorSum {
+    force: vec3<f32>,
+    moment: vec3<f32>,
+    thrust: f32,
+    torque: f32,
+    root_normal: f32,
+    root_tangential: f32,
+    iterations: u32,
+    solved: u32,
+    not_converged: u32,
+}
+
+fn rotor_sum_add(a: RotorSum, b: RotorSum) -> RotorSum {
+    return RotorSum(
+        a.force + b.force,
+        a.moment + b.moment,
+        a.thrust + b.thrust,
+        a.torque + b.torque,
+        a.root_normal + b.root_normal,
+        a.root_tangential + b.root_tangential,
+        a.iterations + b.iterations,
+        a.solved + b.solved,
+        a.not_converged + b.not_converged,
+    );
+}
+
+// The share of the element loads of realisation `r`'s rotor that falls to lane `first` of
+// `stride` lanes: elements k = first, first + stride, … of the blades × elements (blade
+// k / elements, element k % elements; one lane of one takes them all). Each element's
+// inflow angle goes to `bem_phi`; with `warm`, the solve starts from the one there
 // (`RotorLoads`' warm start on the CPU).
-fn rotor_loads(input: BemInput, r: u32, warm: bool) -> RotorLoads {
+fn rotor_sum(input: BemInput, r: u32, warm: bool, first: u32, stride: u32) -> RotorSum {
     let frame = rotor_frame(input);
-    var force = vec3<f32>(0.0);
-    var moment = vec3<f32>(0.0);
-    var loads: RotorLoads;
-    var iterations = 0u;
-    var solved = 0u;
-    var not_converged = 0u;
-    for (var blade = 0u; blade < bem.blades; blade++) {
+    var sum: RotorSum;
+    for (var k = first; k < bem.blades * bem.elements; k += stride) {
+        let blade = k / bem.elements;
+        let i = k % bem.elements;
         let axes = blade_axes_of(input, blade);
-        for (var i = 0u; i < bem.elements; i++) {
-            let slot = (r * bem.blades + blade) * bem.elements + i;
-            let sol = element_load(input, frame, axes, i, bem_phi[slot], warm);
-            bem_phi[slot] = sol.phi;
-            let element = elements[i];
-            let f = element_force(axes, sol, element.dr);
-            let p = bem.apex.xyz + axes.span * element.r;
-            force += f;
-            moment += cross(p, f);
-            loads.out.thrust += dot(f, frame.xs);
-            loads.out.torque += dot(cross(axes.span * element.r, f), frame.xs);
-            if blade == 0u {
-                let arm = (element.r - bem.hub_radius) * element.dr;
-                loads.root_normal += arm * sol.normal_force;
-                loads.root_tangential += arm * sol.tangential_force;
-            }
-            iterations += sol.iterations;
-            if sol.iterations > 0u {
-                solved += 1u;
-            }
-            not_converged += 1u - sol.converged;
+        let slot = r * bem.blades * bem.elements + k;
+        let sol = element_load(input, frame, axes, i, bem_phi[slot], warm);
+        bem_phi[slot] = sol.phi;
+        let element = elements[i];
+        let f = element_force(axes, sol, element.dr);
+        let p = bem.apex.xyz + axes.span * element.r;
+        sum.force += f;
+        sum.moment += cross(p, f);
+        sum.thrust += dot(f, frame.xs);
+        sum.torque += dot(cross(axes.span * element.r, f), frame.xs);
+        if blade == 0u {
+            let arm = (element.r - bem.hub_radius) * element.dr;
+            sum.root_normal += arm * sol.normal_force;
+            sum.root_tangential += arm * sol.tangential_force;
         }
+        sum.iterations += sol.iterations;
+        if sol.iterations > 0u {
+            sum.solved += 1u;
+        }
+        sum.not_converged += 1u - sol.converged;
     }
-    loads.out.force = vec4<f32>(frame.rot * force, 0.0);
-    loads.out.moment = vec4<f32>(frame.rot * moment, 0.0);
-    loads.out.power = loads.out.torque * input.rotor.speed;
-    loads.out.iterations = iterations;
-    loads.out.solved = solved;
-    loads.out.not_converged = not_converged;
+    return sum;
+}
+
+// The rotor's loads from the sum over all its elements: the wrench turned to inertial axes.
+fn rotor_total(input: BemInput, sum: RotorSum) -> RotorLoads {
+    let rot = rotation_matrix(input.pose.rotation.xyz);
+    var loads: RotorLoads;
+    loads.out.force = vec4<f32>(rot * sum.force, 0.0);
+    loads.out.moment = vec4<f32>(rot * sum.moment, 0.0);
+    loads.out.thrust = sum.thrust;
+    loads.out.torque = sum.torque;
+    loads.out.power = sum.torque * input.rotor.speed;
+    loads.out.iterations = sum.iterations;
+    loads.out.solved = sum.solved;
+    loads.out.not_converged = sum.not_converged;
+    loads.root_normal = sum.root_normal;
+    loads.root_tangential = sum.root_tangential;
     return loads;
+}
+
+// Aerodynamic loads of the rotor of realisation `r` in one invocation: the element forces
+// summed into thrust and torque about x_s and into the wrench about the displaced PRP in
+// inertial axes.
+fn rotor_loads(input: BemInput, r: u32, warm: bool) -> RotorLoads {
+    return rotor_total(input, rotor_sum(input, r, warm, 0u, 1u));
 }

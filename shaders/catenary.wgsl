@@ -258,14 +258,27 @@ fn solve_line(p: LineParams, xf: f32, zf: f32, warm: vec2<f32>) -> LineOutput {
     return out;
 }
 
-// Mooring loads on the platform of realisation `realisation` at `pose`: each line pulls its
-// displaced fairlead horizontally toward its anchor with H_F and down with V_F; moments about
-// the displaced PRP. Each line's solution goes to `line_out`; with `warm`, Newton starts from
-// the solution already there.
-fn mooring_loads(realisation: u32, pose: PoseInput, warm: bool) -> WrenchOutput {
-    var force = vec3<f32>(0.0);
-    var moment = vec3<f32>(0.0);
-    for (var i = 0u; i < mooring.lines; i++) {
+// The share of a realisation's mooring loads that falls to lane `first` of `stride` lanes
+// (`mooring_sum`): force and moment about the displaced PRP, inertial, and the first line
+// whose solve failed (`mooring.lines` if none). Shares add with `mooring_sum_add`.
+struct MooringSum {
+    force: vec3<f32>,
+    moment: vec3<f32>,
+    failed: u32,
+}
+
+fn mooring_sum_add(a: MooringSum, b: MooringSum) -> MooringSum {
+    return MooringSum(a.force + b.force, a.moment + b.moment, min(a.failed, b.failed));
+}
+
+// Mooring loads on the platform of realisation `realisation` at `pose` from lines first,
+// first + stride, … (one lane of one takes them all): each line pulls its displaced fairlead
+// horizontally toward its anchor with H_F and down with V_F; moments about the displaced
+// PRP. Each line's solution goes to `line_out`; with `warm`, Newton starts from the solution
+// already there.
+fn mooring_sum(realisation: u32, pose: PoseInput, warm: bool, first: u32, stride: u32) -> MooringSum {
+    var sum = MooringSum(vec3<f32>(0.0), vec3<f32>(0.0), mooring.lines);
+    for (var i = first; i < mooring.lines; i += stride) {
         let line = lines[i];
         let arm = rotate_body_to_inertial(pose.rotation.xyz, line.fairlead.xyz);
         let span = pose.translation.xyz + arm - line.anchor.xyz;
@@ -282,9 +295,18 @@ fn mooring_loads(realisation: u32, pose: PoseInput, warm: bool) -> WrenchOutput 
             toward_fairlead = vec3<f32>(span.xy / xf, 0.0);
         }
         let f = -sol.hf * toward_fairlead - vec3<f32>(0.0, 0.0, sol.vf);
-        force += f;
-        moment += cross(arm, f);
+        sum.force += f;
+        sum.moment += cross(arm, f);
+        if sol.status != LINE_OK {
+            sum.failed = min(sum.failed, i);
+        }
         line_out[realisation * mooring.lines + i] = sol;
     }
-    return WrenchOutput(vec4<f32>(force, 0.0), vec4<f32>(moment, 0.0));
+    return sum;
+}
+
+// All of a realisation's mooring loads in one invocation.
+fn mooring_loads(realisation: u32, pose: PoseInput, warm: bool) -> WrenchOutput {
+    let sum = mooring_sum(realisation, pose, warm, 0u, 1u);
+    return WrenchOutput(vec4<f32>(sum.force, 0.0), vec4<f32>(sum.moment, 0.0));
 }

@@ -53,36 +53,56 @@ fn additional_loads(q: array<f32, 6>, qdot: array<f32, 6>) -> Wrench {
     return Wrench(vec3<f32>(f[0], f[1], f[2]), vec3<f32>(f[3], f[4], f[5]));
 }
 
-// The first failing line of realisation r's latest mooring solve, or `mooring.lines`.
-fn failed_line(r: u32) -> u32 {
-    var failed = mooring.lines;
-    for (var i = mooring.lines; i > 0u; i--) {
-        if line_out[r * mooring.lines + i - 1u].status != LINE_OK {
-            failed = i - 1u;
-        }
-    }
-    return failed;
+// The loads whose models loop over parts of the turbine — blade elements, mooring lines,
+// Morison strips — as sums over the share of one lane (`partial_loads`); shares add
+// (`loads_add`), and `derivative` takes the total. One invocation per realisation takes
+// every part itself (first 0, stride 1); a workgroup per realisation spreads them over its
+// lanes and adds the shares in workgroup memory (kernels/simulate_workgroup.wgsl).
+struct Loads {
+    rotor: RotorSum,
+    mooring: MooringSum,
+    morison: MorisonSum,
 }
 
-// The time derivative of realisation r's state x at time (time, t) under `cmd`.
-fn derivative(r: u32, time: Time, t: f32, x: StateGpu, cmd: Commands) -> Derivative {
+fn loads_add(a: Loads, b: Loads) -> Loads {
+    return Loads(
+        rotor_sum_add(a.rotor, b.rotor),
+        mooring_sum_add(a.mooring, b.mooring),
+        morison_sum_add(a.morison, b.morison),
+    );
+}
+
+fn morison_input(x: StateGpu, time: Time) -> MorisonInput {
+    return MorisonInput(pose_of(x), x.velocity, x.omega, time.step, time.remainder, 0u, 0u);
+}
+
+// Lane `first` of `stride`'s share of the rotor, mooring and Morison loads of realisation r
+// at state x, time (time, t), under `cmd`, in the CPU's order.
+fn partial_loads(r: u32, time: Time, t: f32, x: StateGpu, cmd: Commands, first: u32, stride: u32) -> Loads {
+    let input = bem_input(x, cmd, hub_speed(r, t));
+    return Loads(
+        rotor_sum(input, r, true, first, stride),
+        mooring_sum(r, input.pose, true, first, stride),
+        morison_sum(morison_frame(morison_input(x, time), r), first, stride),
+    );
+}
+
+// The time derivative of realisation r's state x at time (time, t) under `cmd`, given the
+// total of its `partial_loads`.
+fn derivative(r: u32, time: Time, t: f32, x: StateGpu, cmd: Commands, parts: Loads) -> Derivative {
     var ev: Derivative;
     let rot = rotation_matrix(x.angles.xyz);
     let omega = x.omega.xyz;
     ev.hub_speed = hub_speed(r, t);
     let input = bem_input(x, cmd, ev.hub_speed);
-    ev.rotor = rotor_loads(input, r, true);
-    let moored = mooring_loads(r, input.pose, true);
-    let line = failed_line(r);
-    if line < mooring.lines {
+    ev.rotor = rotor_total(input, parts.rotor);
+    let moored = parts.mooring;
+    if moored.failed < mooring.lines {
         ev.cause = SIM_CAUSE_MOORING;
-        ev.cause_value = f32(line);
+        ev.cause_value = f32(moored.failed);
         return ev;
     }
-    let hydro = morison_loads(
-        MorisonInput(input.pose, x.velocity, x.omega, time.step, time.remainder, 0u, 0u),
-        r,
-    );
+    let hydro = morison_output(parts.morison, morison_frame(morison_input(x, time), r));
     let euler = euler_rates(x.angles.xyz, omega);
     if !euler.ok {
         ev.cause = SIM_CAUSE_SINGULAR;
@@ -104,7 +124,7 @@ fn derivative(r: u32, time: Time, t: f32, x: StateGpu, cmd: Commands) -> Derivat
     }
     let buoyant = buoyancy(x.position.xyz, x.angles.xyz);
     var loads = Wrench(ev.rotor.out.force.xyz, ev.rotor.out.moment.xyz);
-    loads = wrench_add(loads, Wrench(moored.force.xyz, moored.moment.xyz));
+    loads = wrench_add(loads, Wrench(moored.force, moored.moment));
     loads = wrench_add(loads, Wrench(hydro.force.xyz, hydro.moment.xyz));
     loads = wrench_add(loads, Wrench(buoyant.force, buoyant.moment));
     loads = wrench_add(loads, additional_loads(q, qdot));

@@ -35,8 +35,9 @@ struct Frame {
 }
 
 // The running sums of `morison_loads`: the wrench, and the added mass as the sums of the
-// strips' m, m z, m z^2 and the keel's axial mass.
-struct Sum {
+// strips' m, m z, m z^2 and the keel's axial mass. Plain sums, so shares of the strips add
+// (`morison_sum_add`) in any grouping.
+struct MorisonSum {
     force: vec3<f32>,
     moment: vec3<f32>,
     mass: f32,
@@ -89,7 +90,7 @@ fn wetted(strip: StripGpu, z_prp: f32, cos_tilt: f32) -> Wetted {
 
 // Adds a mass m at r = z e accelerated along Q = I - e e^T (header: the block is
 // m [Q, -z[e]x; z[e]x, z^2 Q]).
-fn add_point_mass(sum: ptr<function, Sum>, m: f32, z: f32) {
+fn add_point_mass(sum: ptr<function, MorisonSum>, m: f32, z: f32) {
     (*sum).mass += m;
     (*sum).mass_z += m * z;
     (*sum).mass_z2 += m * z * z;
@@ -97,7 +98,7 @@ fn add_point_mass(sum: ptr<function, Sum>, m: f32, z: f32) {
 
 // Drag, inertia, pressure on the area change and added mass of the wetted part (body height
 // z, length dl) of a strip.
-fn add_strip(sum: ptr<function, Sum>, f: Frame, strip: StripGpu, z: f32, dl: f32, kin: Kinematics) {
+fn add_strip(sum: ptr<function, MorisonSum>, f: Frame, strip: StripGpu, z: f32, dl: f32, kin: Kinematics) {
     let rho = morison.water_density;
     let r = z * f.e;
     let q = f.transverse;
@@ -115,7 +116,7 @@ fn add_strip(sum: ptr<function, Sum>, f: Frame, strip: StripGpu, z: f32, dl: f32
 
 // Keel pressure (Froude–Krylov), axial drag and the axial added mass's reaction to the
 // centripetal acceleration, along the body axis at the keel; and the keel's axial added mass.
-fn add_keel(sum: ptr<function, Sum>, f: Frame, kin: Kinematics) {
+fn add_keel(sum: ptr<function, MorisonSum>, f: Frame, kin: Kinematics) {
     let rho = morison.water_density;
     let z = morison.keel_z;
     let w_rel = dot(f.e, kin.velocity - point_velocity(f, z));
@@ -129,7 +130,7 @@ fn add_keel(sum: ptr<function, Sum>, f: Frame, kin: Kinematics) {
 
 // Entry (i, j), i <= j, of the added-mass matrix
 // [m Q + m_keel e e^T, -(m z)[e]x; (m z)[e]x, (m z^2) Q] (matrices indexed [column][row]).
-fn added_mass_entry(s: Sum, f: Frame, i: u32, j: u32) -> f32 {
+fn added_mass_entry(s: MorisonSum, f: Frame, i: u32, j: u32) -> f32 {
     var q = f.transverse;
     var x = cross_matrix(f.e);
     var e = f.e;
@@ -142,8 +143,21 @@ fn added_mass_entry(s: Sum, f: Frame, i: u32, j: u32) -> f32 {
     return s.mass_z2 * q[j - 3u][i - 3u];
 }
 
-// Morison strip loads plus the keel heave term of a realisation at `input` in sea `sea`.
-fn morison_loads(input: MorisonInput, sea: u32) -> MorisonOutput {
+fn morison_sum_add(a: MorisonSum, b: MorisonSum) -> MorisonSum {
+    return MorisonSum(
+        a.force + b.force,
+        a.moment + b.moment,
+        a.mass + b.mass,
+        a.mass_z + b.mass_z,
+        a.mass_z2 + b.mass_z2,
+        a.keel_mass + b.keel_mass,
+        a.wet_points + b.wet_points,
+        a.terms + b.terms,
+    );
+}
+
+// The frame of a realisation at `input` in sea `sea`.
+fn morison_frame(input: MorisonInput, sea: u32) -> Frame {
     var f: Frame;
     f.prp = input.pose.translation.xyz;
     f.e = rotate_body_to_inertial(input.pose.rotation.xyz, vec3<f32>(0.0, 0.0, 1.0));
@@ -152,16 +166,20 @@ fn morison_loads(input: MorisonInput, sea: u32) -> MorisonOutput {
     f.angular_velocity = input.angular_velocity.xyz;
     f.time = Time(input.step, input.remainder);
     f.sea = sea;
-    var sum: Sum;
-    sum.force = vec3<f32>(0.0);
-    sum.moment = vec3<f32>(0.0);
-    if morison.keel_z * f.e.z + f.prp.z <= 0.0 {
+    return f;
+}
+
+// The share of the Morison terms in frame `f` that falls to lane `first` of `stride` lanes:
+// the keel (lane 0) and strips first, first + stride, … (one lane of one takes them all).
+fn morison_sum(f: Frame, first: u32, stride: u32) -> MorisonSum {
+    var sum: MorisonSum;
+    if first == 0u && morison.keel_z * f.e.z + f.prp.z <= 0.0 {
         let kin = kinematics(f.sea, f.prp + morison.keel_z * f.e, f.time);
         add_keel(&sum, f, kin);
         sum.wet_points += 1u;
         sum.terms += kin.terms;
     }
-    for (var i = 0u; i < morison.strips; i++) {
+    for (var i = first; i < morison.strips; i += stride) {
         let strip = strips[i];
         let w = wetted(strip, f.prp.z, f.e.z);
         if w.wet {
@@ -171,6 +189,11 @@ fn morison_loads(input: MorisonInput, sea: u32) -> MorisonOutput {
             sum.terms += kin.terms;
         }
     }
+    return sum;
+}
+
+// The loads from the sum over all terms: the wrench and the added-mass matrix.
+fn morison_output(sum: MorisonSum, f: Frame) -> MorisonOutput {
     var out: MorisonOutput;
     out.force = vec4<f32>(sum.force, 0.0);
     out.moment = vec4<f32>(sum.moment, 0.0);
@@ -184,4 +207,11 @@ fn morison_loads(input: MorisonInput, sea: u32) -> MorisonOutput {
     out.wet_points = sum.wet_points;
     out.component_terms = sum.terms;
     return out;
+}
+
+// Morison strip loads plus the keel heave term of a realisation at `input` in sea `sea`, in
+// one invocation.
+fn morison_loads(input: MorisonInput, sea: u32) -> MorisonOutput {
+    let f = morison_frame(input, sea);
+    return morison_output(morison_sum(f, 0u, 1u), f);
 }

@@ -446,7 +446,14 @@ fn model_sources() -> String {
 #[test]
 fn every_kernel_validates() {
     let kernels = [
-        ("simulate", fowt::gpu::simulation_source()),
+        (
+            "simulate (thread per realisation)",
+            fowt::gpu::simulation_source(fowt::gpu::kernels::SIMULATE_THREAD),
+        ),
+        (
+            "simulate (workgroup per realisation)",
+            fowt::gpu::simulation_source(fowt::gpu::kernels::SIMULATE_WORKGROUP),
+        ),
         ("catenary", catenary_source()),
         ("morison", fowt::gpu::morison_source()),
         ("bem", fowt::gpu::bem_source()),

@@ -1,6 +1,7 @@
-//! Parity of the GPU ensemble simulation (shaders/kernels/simulate.wgsl, f32) with the CPU
-//! reference (`fowt::cpu::run`, f64), issue 4's items 2: one RK4 step, and 60 s trajectories
-//! of 64 realisations of the OC3 load case in turbulent wind and an irregular sea, each with
+//! Parity of the GPU ensemble simulation (shaders/kernels/simulate.wgsl, f32, in both
+//! decompositions: a thread and a workgroup per realisation) with the CPU reference
+//! (`fowt::cpu::run`, f64), issue 4's items 2: one RK4 step, and 60 s trajectories of 64
+//! realisations of the OC3 load case in turbulent wind and an irregular sea, each with
 //! its own random streams (the scenario seed is drawn afresh each run and printed).
 //!
 //! Fails under `CI=true` without an adapter (tests/common); `FOWT_PARITY_SEED` repeats a run.
@@ -11,7 +12,7 @@ use common::{RuntimeDir, context, seed};
 use fowt::channels::PLATFORM_DOFS;
 use fowt::cpu::{Record, Status};
 use fowt::ensemble::{Realisation, run_cpu};
-use fowt::gpu::simulation::{GpuSettings, Simulator};
+use fowt::gpu::simulation::{Decomposition, GpuSettings, Simulator};
 use fowt::scenario::{self, Scenario};
 use std::path::Path;
 
@@ -169,8 +170,15 @@ fn one_step_sixty_second_trajectories_and_dels_match_the_cpu() {
     let Some(ctx) = context() else { return };
     let seed = seed();
     println!("seed {seed} (FOWT_PARITY_SEED={seed} repeats this run)");
-    let sim = Simulator::new(&ctx);
-    one_step(&sim, seed);
-    trajectories(&sim, seed);
-    turning_overflow(&sim, seed);
+    // Both decompositions of the kernel (src/gpu/simulation.rs), whichever the adapter's default.
+    for d in [
+        Decomposition::Thread { workgroup_size: 8 },
+        Decomposition::Workgroup { lanes: 64 },
+    ] {
+        println!("{d}");
+        let sim = Simulator::with_decomposition(&ctx, d);
+        one_step(&sim, seed);
+        trajectories(&sim, seed);
+        turning_overflow(&sim, seed);
+    }
 }

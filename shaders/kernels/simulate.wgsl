@@ -203,24 +203,26 @@ fn check_state(s: ptr<function, SimState>, x: StateGpu) {
     }
 }
 
-// Before step `step`: the output sample when one is due (true if it ran an evaluation), the
-// end of the run, or the controller call.
-fn before_step(r: u32, s: ptr<function, SimState>) -> bool {
+// What a realisation evaluates next: nothing (it is done, or diverged), the output sample of
+// its step, or an RK4 stage; at `half_steps` half steps, at state `x`, under `cmd`.
+struct Request {
+    kind: u32,
+    half_steps: u32,
+    x: StateGpu,
+    cmd: Commands,
+}
+
+const REQUEST_NONE: u32 = 0u;
+const REQUEST_SAMPLE: u32 = 1u;
+const REQUEST_STAGE: u32 = 2u;
+
+// The start of step `step` after its sample, if one was due: the end of the run, or the
+// controller call and the first stage.
+fn start_step(s: ptr<function, SimState>) {
     let step = (*s).step;
-    var evaluated = false;
-    if step % sim.output_every == 0u {
-        let cmd = commands(*s);
-        let ev = derivative(r, time_at(2u * step), seconds(2u * step), (*s).x, cmd);
-        if ev.cause != SIM_CAUSE_NONE {
-            fail(s, ev.cause, ev.cause_value, step);
-            return true;
-        }
-        record_sample(r, s, channel_values(r, 2u * step, (*s).x, cmd, ev));
-        evaluated = true;
-    }
     if step == sim.total_steps {
         (*s).status = SIM_DONE;
-        return true;
+        return;
     }
     if step > 0u {
         let c = (*s).controller;
@@ -233,19 +235,53 @@ fn before_step(r: u32, s: ptr<function, SimState>) -> bool {
     }
     (*s).phase = SIM_PHASE_K1;
     (*s).k_sum = StateGpu();
-    return evaluated;
 }
 
-// One RK4 stage; the fourth ends the step.
-fn rk4_stage(r: u32, s: ptr<function, SimState>) {
+// The next evaluation of realisation `s`: the output sample when one is due before its step,
+// else (after `start_step`) the RK4 stage it is at.
+fn next_request(s: ptr<function, SimState>) -> Request {
+    var req: Request;
+    req.kind = REQUEST_NONE;
+    if (*s).status != SIM_RUNNING {
+        return req;
+    }
+    let step = (*s).step;
+    if (*s).phase == SIM_PHASE_SAMPLE {
+        if step % sim.output_every == 0u {
+            return Request(REQUEST_SAMPLE, 2u * step, (*s).x, commands(*s));
+        }
+        start_step(s);
+        if (*s).status != SIM_RUNNING {
+            return req;
+        }
+    }
     let stage = (*s).phase;
-    let half_steps = stage_half_steps((*s).step, stage);
     let x = stage_state((*s).x, (*s).k_prev, stage, sim.dt);
-    let ev = derivative(r, time_at(half_steps), seconds(half_steps), x, commands(*s));
+    return Request(REQUEST_STAGE, stage_half_steps(step, stage), x, commands(*s));
+}
+
+// The loads of request `req` of realisation r that fall to lane `first` of `stride`.
+fn request_loads(r: u32, req: Request, first: u32, stride: u32) -> Loads {
+    return partial_loads(
+        r, time_at(req.half_steps), seconds(req.half_steps), req.x, req.cmd, first, stride,
+    );
+}
+
+// Realisation r's request `req` done with the total `loads`: the sample recorded and the step
+// started, or the RK4 stage taken (the fourth ends the step).
+fn complete_request(r: u32, s: ptr<function, SimState>, req: Request, loads: Loads) {
+    let time = time_at(req.half_steps);
+    let ev = derivative(r, time, seconds(req.half_steps), req.x, req.cmd, loads);
     if ev.cause != SIM_CAUSE_NONE {
         fail(s, ev.cause, ev.cause_value, (*s).step);
         return;
     }
+    if req.kind == REQUEST_SAMPLE {
+        record_sample(r, s, channel_values(r, req.half_steps, req.x, req.cmd, ev));
+        start_step(s);
+        return;
+    }
+    let stage = (*s).phase;
     (*s).k_prev = ev.dx;
     (*s).k_sum = state_axpy((*s).k_sum, stage_weight(stage), ev.dx);
     if stage < 4u {
@@ -261,28 +297,4 @@ fn rk4_stage(r: u32, s: ptr<function, SimState>) {
         (*s).step += 1u;
         (*s).phase = SIM_PHASE_SAMPLE;
     }
-}
-
-// Invocations per workgroup, set by the host for the adapter (src/gpu/simulation.rs).
-override WORKGROUP_SIZE: u32 = 64u;
-
-@compute @workgroup_size(WORKGROUP_SIZE)
-fn main(@builtin(global_invocation_id) id: vec3<u32>) {
-    let r = id.x;
-    if r >= sim.realisations {
-        return;
-    }
-    var s = states[r];
-    for (var e = 0u; e < sim.evaluations; e++) {
-        if s.status != SIM_RUNNING {
-            break;
-        }
-        if s.phase == SIM_PHASE_SAMPLE && before_step(r, &s) {
-            continue;
-        }
-        if s.status == SIM_RUNNING {
-            rk4_stage(r, &s);
-        }
-    }
-    states[r] = s;
 }

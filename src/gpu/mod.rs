@@ -67,8 +67,13 @@ pub mod kernels {
     pub const CONTROLLER: &str = include_str!("../../shaders/kernels/controller.wgsl");
     /// The standalone wind kernel.
     pub const WIND: &str = include_str!("../../shaders/kernels/wind.wgsl");
-    /// The ensemble simulation kernel.
+    /// The ensemble simulation's I/O and stage machine, shared by its two entry points.
     pub const SIMULATE: &str = include_str!("../../shaders/kernels/simulate.wgsl");
+    /// The ensemble simulation, one invocation per realisation.
+    pub const SIMULATE_THREAD: &str = include_str!("../../shaders/kernels/simulate_thread.wgsl");
+    /// The ensemble simulation, one workgroup per realisation.
+    pub const SIMULATE_WORKGROUP: &str =
+        include_str!("../../shaders/kernels/simulate_workgroup.wgsl");
 }
 
 /// The complete source of a kernel: WGSL has no `#include`, so [`COMMON_WGSL`] and the model
@@ -113,8 +118,9 @@ pub fn wind_kernel_source() -> String {
     shader_source(&[WIND_WGSL, kernels::WIND])
 }
 
-/// The ensemble simulation kernel: every model file and `kernels/simulate.wgsl`.
-pub fn simulation_source() -> String {
+/// The ensemble simulation kernel: every model file, `kernels/simulate.wgsl` and the entry
+/// point `entry` ([`kernels::SIMULATE_THREAD`] or [`kernels::SIMULATE_WORKGROUP`]).
+pub fn simulation_source(entry: &str) -> String {
     shader_source(&[
         AIRFOIL_WGSL,
         BEM_WGSL,
@@ -129,5 +135,6 @@ pub fn simulation_source() -> String {
         COUPLED_WGSL,
         RK4_WGSL,
         kernels::SIMULATE,
+        entry,
     ])
 }

@@ -21,11 +21,21 @@
 //! error ([`GpuError::Truncated`]), never a short result.
 //!
 //! # Decomposition
-//! One invocation per realisation (DESIGN.md §2's simpler option): every realisation's loop
-//! over load models is sequential, and branches are uniform across a workgroup because all
-//! realisations are at the same step and stage; only the iteration counts of Brent and
-//! Newton differ between lanes. The workgroup-per-realisation variant (lanes over blade
-//! elements, strips and lines) is not built; BENCHMARKS.md has what was measured.
+//! [`Decomposition`] (DESIGN.md §2) picks the kernel's entry point; both run the same stage
+//! machine and models (`shaders/kernels/simulate.wgsl`, `shaders/coupled.wgsl`):
+//! - [`Decomposition::Thread`]: one invocation per realisation takes every blade element,
+//!   line and strip itself; branches are uniform across a workgroup because all realisations
+//!   are at the same step and stage, only the iteration counts of Brent and Newton differ.
+//! - [`Decomposition::Workgroup`]: a workgroup per realisation whose lanes share the blade
+//!   elements, lines and strips of each evaluation and add their loads in workgroup memory;
+//!   lane 0 integrates. On a hardware GPU this keeps 64× the threads resident for the same
+//!   ensemble (10 000 realisations are 10 000 threads, about 4 % of an H100's, the other way).
+//!
+//! [`Simulator::new`] takes the thread decomposition on a software adapter, where it is the
+//! faster (BENCHMARKS.md: a lavapipe workgroup runs on one CPU thread, its lanes in 8-wide
+//! SIMD, so lanes left idle by the 51 elements and 31 strips and lane 0's serial part cost
+//! CPU time), and the workgroup decomposition on a hardware GPU, where it is expected to be
+//! (not measured yet: no hardware GPU was at hand).
 //!
 //! # Memory per realisation
 //! [`memory_per_realisation`] counts the device bytes a realisation needs: state, statistics,
@@ -49,8 +59,8 @@ use crate::gpu::layout::{
     SIM_DIVERGED, SIM_DONE, SIM_NOT_KEPT, SimParams, SimState, StateGpu, TurningMeta,
 };
 use crate::gpu::morison::{SeaData, morison_loop_trips, strips};
-use crate::gpu::simulation_source;
 use crate::gpu::wind::{WIND_SAMPLES_BINDING, WINDS_BINDING, WindTables};
+use crate::gpu::{kernels, simulation_source};
 use crate::model::bem::BRENT_ITERATIONS;
 use crate::model::catenary::{MAX_HALVINGS, MAX_ITERATIONS};
 use crate::model::controller::ControllerState;
@@ -273,36 +283,101 @@ struct Readback {
     series: Vec<f32>,
 }
 
+/// How the simulation kernel maps realisations onto the device (the module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Decomposition {
+    /// One invocation per realisation, `workgroup_size` realisations per workgroup.
+    Thread {
+        /// Invocations (realisations) per workgroup.
+        workgroup_size: u32,
+    },
+    /// One workgroup of `lanes` invocations per realisation; `lanes` is a power of two.
+    Workgroup {
+        /// Invocations per realisation.
+        lanes: u32,
+    },
+}
+
+impl Decomposition {
+    /// The default for `ctx`'s adapter: per invocation, 8 a workgroup, on a software
+    /// adapter (whose threads each take whole workgroups: a batch of 64 keeps 8 threads
+    /// busy, not one); per workgroup of 64 lanes (two warps) on a hardware GPU.
+    pub fn for_adapter(ctx: &GpuContext) -> Self {
+        if ctx.adapter.is_software() {
+            Self::Thread { workgroup_size: 8 }
+        } else {
+            Self::Workgroup { lanes: 64 }
+        }
+    }
+
+    /// Realisations one workgroup runs.
+    fn realisations_per_workgroup(self) -> u32 {
+        match self {
+            Self::Thread { workgroup_size } => workgroup_size,
+            Self::Workgroup { .. } => 1,
+        }
+    }
+}
+
+impl std::fmt::Display for Decomposition {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Thread { workgroup_size } => {
+                write!(f, "thread per realisation, {workgroup_size} per workgroup")
+            }
+            Self::Workgroup { lanes } => write!(f, "workgroup of {lanes} lanes per realisation"),
+        }
+    }
+}
+
 /// The compiled simulation kernel on one device.
 #[derive(Debug)]
 pub struct Simulator<'a> {
     ctx: &'a GpuContext,
     pipeline: wgpu::ComputePipeline,
-    workgroup_size: u32,
+    decomposition: Decomposition,
 }
 
 impl<'a> Simulator<'a> {
-    /// Compiles the kernel for `ctx`'s adapter (once: lavapipe takes seconds): 64 invocations
-    /// per workgroup on a hardware GPU (two warps), 8 on a software adapter, whose threads
-    /// each take whole workgroups (a batch of 64 then keeps 8 threads busy, not one).
+    /// Compiles the kernel for `ctx`'s adapter with its default decomposition (once:
+    /// lavapipe takes seconds).
     pub fn new(ctx: &'a GpuContext) -> Self {
-        Self::with_workgroup_size(ctx, if ctx.adapter.is_software() { 8 } else { 64 })
+        Self::with_decomposition(ctx, Decomposition::for_adapter(ctx))
     }
 
-    /// [`Simulator::new`] with `workgroup_size` invocations per workgroup (benches/ensemble.rs
-    /// compares them).
-    pub fn with_workgroup_size(ctx: &'a GpuContext, workgroup_size: u32) -> Self {
+    /// [`Simulator::new`] with `decomposition` (benches/ensemble.rs and the parity tests
+    /// run both). Panics on a lane count that is not a power of two or exceeds the device's
+    /// workgroup size.
+    pub fn with_decomposition(ctx: &'a GpuContext, decomposition: Decomposition) -> Self {
+        let (entry, constant) = match decomposition {
+            Decomposition::Thread { workgroup_size } => {
+                (kernels::SIMULATE_THREAD, ("WORKGROUP_SIZE", workgroup_size))
+            }
+            Decomposition::Workgroup { lanes } => {
+                let limit = ctx.limits().max_compute_invocations_per_workgroup;
+                assert!(
+                    lanes.is_power_of_two() && lanes <= limit,
+                    "lanes per realisation must be a power of two of at most {limit}, not {lanes}"
+                );
+                (kernels::SIMULATE_WORKGROUP, ("LANES", lanes))
+            }
+        };
         let pipeline = compute_pipeline_with(
             ctx,
             "simulate",
-            &simulation_source(),
-            &[("WORKGROUP_SIZE", workgroup_size as f64)],
+            &simulation_source(entry),
+            &[(constant.0, constant.1 as f64)],
         );
         Self {
             ctx,
             pipeline,
-            workgroup_size,
+            decomposition,
         }
+    }
+
+    /// The decomposition the kernel was compiled for.
+    pub fn decomposition(&self) -> Decomposition {
+        self.decomposition
     }
 
     /// Runs realisations `indices` of `scenario`; keeps the full series of those in `keep`.
@@ -333,8 +408,8 @@ impl<'a> Simulator<'a> {
         let chans = channels(scenario.mooring.lines.len());
         let fatigue = chans.iter().filter(|c| c.fatigue).count().max(1);
         let by_binding = binding / (fatigue * settings.turning_capacity.max(2) * size_of::<f32>());
-        let by_groups =
-            limits.max_compute_workgroups_per_dimension as usize * self.workgroup_size as usize;
+        let by_groups = limits.max_compute_workgroups_per_dimension as usize
+            * self.decomposition.realisations_per_workgroup() as usize;
         by_binding.min(by_groups).max(1)
     }
 
@@ -571,7 +646,8 @@ impl Simulator<'_> {
     /// four stages a step, one per output sample and one to finish.
     fn advance(&self, b: &Batch, groups: [(u32, &wgpu::BindGroup); 3]) -> Result<(), GpuError> {
         let ctx = self.ctx;
-        let workgroups = workgroups(ctx, b.starts.len(), self.workgroup_size)?;
+        let per_group = self.decomposition.realisations_per_workgroup();
+        let workgroups = workgroups(ctx, b.starts.len(), per_group)?;
         let total = b.params.total_steps as u64;
         let iterations = 4 * total + total / b.params.output_every as u64 + 2;
         let dispatches = iterations.div_ceil(b.params.evaluations as u64);
