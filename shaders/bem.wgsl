@@ -1,5 +1,6 @@
-// Blade-element momentum rotor loads, f32, one invocation per realisation looping over blades
-// and elements. A function-by-function port of src/model/bem.rs (its module docs have the
+// Blade-element momentum rotor loads, f32: one invocation per realisation loops over blades
+// and elements (`rotor_loads`), or the lanes of a workgroup share them (`rotor_sum`). A
+// function-by-function port of src/model/bem.rs (its module docs have the
 // equations and sources: Ning 2014's one-dimensional residual with Prandtl tip/hub loss and
 // Buhl's high-induction correction, Ning's bracketing over the three regions, Brent 1973 ch. 4
 // in the `zbrent` form of Numerical Recipes §9.3, the model paper's eq. 1–2 and 6–7 for the

@@ -1,5 +1,6 @@
-// Quasi-static elastic catenary mooring with seabed contact and friction, f32, one invocation
-// per realisation looping over the lines. A function-by-function port of
+// Quasi-static elastic catenary mooring with seabed contact and friction, f32: one invocation
+// per realisation loops over the lines (`mooring_loads`), or the lanes of a workgroup share
+// them (`mooring_sum`). A function-by-function port of
 // src/model/catenary.rs (Jonkman 2007, NREL/TP-500-41958, §4; the model paper's eq. 12–16):
 // the equations, the Peyrot–Goulois initial guess, Newton with the analytic Jacobian, the step
 // limiter and the backtracking line search are the same, with these differences:

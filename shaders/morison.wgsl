@@ -1,7 +1,8 @@
 // Morison strip loads along the spar, the keel heave term and the added-mass matrix, f32:
 // a function-by-function port of src/model/morison.rs `morison_loads` (model paper eq. 10–11;
-// Jonkman 2010, NREL/TP-500-47535 §4), one invocation per realisation looping over the
-// strips, each strip looping over its sea's components (shaders/waves.wgsl). Differences
+// Jonkman 2010, NREL/TP-500-47535 §4): one invocation per realisation loops over the strips
+// (`morison_loads`), or the lanes of a workgroup share them (`morison_sum`), each strip
+// looping over its sea's components (shaders/waves.wgsl). Differences
 // from the CPU, all for f32:
 // - the transverse projector I - e e^T is built with each diagonal entry as the sum of the
 //   other two squares of e (1 - e_z^2 = e_x^2 + e_y^2), free of the cancellation that would

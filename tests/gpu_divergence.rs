@@ -1,4 +1,4 @@
-//! A realisation that diverges on the GPU is flagged with its time and cause, as the CPU flags
+//! A realisation that diverges on the GPU (either decomposition) is flagged with its time and cause, as the CPU flags
 //! it, while the others of its batch go on; what it computed before is kept.
 //!
 //! The load case makes every realisation run away at its own time: 18 m/s turbulent wind
@@ -12,9 +12,9 @@ mod common;
 
 use common::{RuntimeDir, context};
 use fowt::cpu::Status;
-use fowt::ensemble::run_cpu;
-use fowt::gpu::simulation::{GpuSettings, Simulator};
-use fowt::scenario;
+use fowt::ensemble::{Realisation, run_cpu};
+use fowt::gpu::simulation::{Decomposition, GpuSettings, Simulator};
+use fowt::scenario::{self, Scenario};
 use std::path::Path;
 
 #[test]
@@ -34,13 +34,26 @@ fn diverging_realisations_are_flagged_as_on_the_cpu_and_keep_their_results() {
     let s = scenario::load(Path::new("scenarios/oc3_hywind.toml"), &sets).expect("load case");
     let indices: Vec<u64> = (0..16).collect();
     let keep = [3, 11];
-    let gpu = Simulator::new(&ctx)
-        .run(&s, &indices, &keep, &GpuSettings::default())
-        .expect("GPU run");
     let cpu = run_cpu(&s, &indices, &keep);
+    // Both decompositions of the kernel (src/gpu/simulation.rs).
+    for d in [
+        Decomposition::Thread { workgroup_size: 8 },
+        Decomposition::Workgroup { lanes: 64 },
+    ] {
+        println!("{d}");
+        let gpu = Simulator::with_decomposition(&ctx, d)
+            .run(&s, &indices, &keep, &GpuSettings::default())
+            .expect("GPU run");
+        check(&s, &gpu, &cpu, &keep);
+    }
+}
+
+/// Each GPU realisation of `gpu` diverged as its CPU twin did, within two steps, with its
+/// outputs up to then kept, and not all at once.
+fn check(s: &Scenario, gpu: &[Realisation], cpu: &[Realisation], keep: &[u64]) {
     let dt = s.simulation.dt;
     let mut times = Vec::new();
-    for (g, c) in gpu.iter().zip(&cpu) {
+    for (g, c) in gpu.iter().zip(cpu) {
         let (
             Status::Diverged {
                 time: tg,

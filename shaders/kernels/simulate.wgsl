@@ -1,17 +1,20 @@
-// The ensemble simulation kernel: one invocation per realisation advances its coupled state
-// (coupled.wgsl's `derivative`, rk4.wgsl's stages, controller.wgsl once per step) and reduces
-// its outputs on the device, as src/cpu/mod.rs `run` and src/ensemble/mod.rs reduce them on the
-// CPU: every `output_every` steps the channels of `fowt run` (src/channels.rs, the values of
-// src/cpu/mod.rs `push_outputs`) update their running statistics (Welford), the fatigue
-// channels their bounded turning-point buffers (src/stats/rainflow.rs `TurningPoints`: the
-// same steps, overflow flagged), and kept realisations write the sample to `series`.
+// The ensemble simulation's I/O and stage machine, shared by its two entry points
+// (kernels/simulate_thread.wgsl: one invocation per realisation; kernels/simulate_workgroup.wgsl:
+// one workgroup per realisation). A realisation advances its coupled state (coupled.wgsl's
+// `partial_loads` and `derivative`, rk4.wgsl's stages, controller.wgsl once per step) and
+// reduces its outputs on the device, as src/cpu/mod.rs `run` and src/ensemble/mod.rs reduce
+// them on the CPU: every `output_every` steps the channels of `fowt run` (src/channels.rs, the
+// values of src/cpu/mod.rs `push_outputs`) update their running statistics (Welford), the
+// fatigue channels their bounded turning-point buffers (src/stats/rainflow.rs
+// `TurningPoints`: the same steps, overflow flagged), and kept realisations write the sample
+// to `series`.
 //
-// Each loop iteration runs at most one derivative evaluation (an RK4 stage or an output
-// sample), so `sim.evaluations` bounds a dispatch's work and its loop trips (lavapipe stops a
-// shader's loops after 65 535 iterations without a word: the host sizes the budget and checks
-// every realisation's step count at the end). Realisations stay in lockstep: all of them are
-// at the same step and stage, so branches on the step are uniform; a realisation that
-// diverges stops where it is, with its cause, and the others go on.
+// Each loop iteration of an entry point runs one evaluation (`next_request`, the loads,
+// `complete_request`): an RK4 stage or an output sample, so `sim.evaluations` bounds a
+// dispatch's work and its loop trips (lavapipe stops a shader's loops after 65 535 iterations
+// without a word: the host sizes the budget and checks every realisation's step count at the
+// end). Realisations stay in lockstep: all of them are at the same step and stage; a
+// realisation that diverges stops where it is, with its cause, and the others go on.
 // Everything else is prepended by src/gpu/mod.rs.
 
 @group(0) @binding(13) var<storage, read> fatigue_channels: array<u32>;
@@ -267,7 +270,7 @@ fn request_loads(r: u32, req: Request, first: u32, stride: u32) -> Loads {
     );
 }
 
-// Realisation r's request `req` done with the total `loads`: the sample recorded and the step
+// Realisation r's request `req` completed with the total of its `loads`: the sample recorded and the step
 // started, or the RK4 stage taken (the fourth ends the step).
 fn complete_request(r: u32, s: ptr<function, SimState>, req: Request, loads: Loads) {
     let time = time_at(req.half_steps);

@@ -113,6 +113,9 @@ pub fn run(a: &EnsembleArgs) -> Result<(), Box<dyn std::error::Error>> {
         },
     };
     let simulator = gpu.as_ref().map(Simulator::new);
+    if let Some(simulator) = &simulator {
+        eprintln!("GPU kernel: {}", simulator.decomposition());
+    }
     let runner = match &simulator {
         Some(simulator) => Runner::Gpu(simulator, GpuSettings::default()),
         None => Runner::Cpu,
