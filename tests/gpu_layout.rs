@@ -471,6 +471,27 @@ fn every_kernel_validates() {
 }
 
 /// The model data sit at the bindings the host code binds them to.
+/// The workgroup kernel's workgroup memory as the host counts it (src/gpu/simulation.rs
+/// `LOADS_BYTES`, `REQUEST_BYTES`) is naga's layout of its structs.
+#[test]
+fn workgroup_memory_is_counted_right() {
+    use fowt::gpu::simulation::{LOADS_BYTES, REQUEST_BYTES};
+    let source = fowt::gpu::simulation_source(fowt::gpu::kernels::SIMULATE_WORKGROUP);
+    let module = validated("simulate (workgroup)", &source);
+    let mut layouter = naga::proc::Layouter::default();
+    layouter.update(module.to_ctx()).expect("layouts computed");
+    let size = |name: &str| {
+        let (handle, _) = module
+            .types
+            .iter()
+            .find(|(_, t)| t.name.as_deref() == Some(name))
+            .unwrap_or_else(|| panic!("no struct {name}"));
+        layouter[handle].size
+    };
+    assert_eq!(size("Loads"), LOADS_BYTES);
+    assert_eq!(size("Request"), REQUEST_BYTES);
+}
+
 #[test]
 fn model_bindings_are_the_agreed_ones() {
     use fowt::gpu::{controller, hydrostatics, wind};

@@ -272,6 +272,7 @@ fn required_limits(adapter: &wgpu::Limits) -> wgpu::Limits {
         max_compute_workgroups_per_dimension: adapter.max_compute_workgroups_per_dimension,
         max_compute_invocations_per_workgroup: adapter.max_compute_invocations_per_workgroup,
         max_compute_workgroup_size_x: adapter.max_compute_workgroup_size_x,
+        max_compute_workgroup_storage_size: adapter.max_compute_workgroup_storage_size,
         ..wgpu::Limits::downlevel_defaults()
     }
 }

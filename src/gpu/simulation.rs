@@ -283,6 +283,13 @@ struct Readback {
     series: Vec<f32>,
 }
 
+/// Workgroup memory of the workgroup kernel (`shaders/kernels/simulate_workgroup.wgsl`):
+/// a `Loads` share per lane and the broadcast `Request`, bytes (checked against naga's
+/// layout by tests/gpu_layout.rs).
+pub const LOADS_BYTES: u32 = 160;
+/// The `Request` of [`LOADS_BYTES`]' note, bytes.
+pub const REQUEST_BYTES: u32 = 112;
+
 /// How the simulation kernel maps realisations onto the device (the module docs).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Decomposition {
@@ -347,17 +354,21 @@ impl<'a> Simulator<'a> {
 
     /// [`Simulator::new`] with `decomposition` (benches/ensemble.rs and the parity tests
     /// run both). Panics on a lane count that is not a power of two or exceeds the device's
-    /// workgroup size.
+    /// workgroup size or workgroup memory.
     pub fn with_decomposition(ctx: &'a GpuContext, decomposition: Decomposition) -> Self {
         let (entry, constant) = match decomposition {
             Decomposition::Thread { workgroup_size } => {
                 (kernels::SIMULATE_THREAD, ("WORKGROUP_SIZE", workgroup_size))
             }
             Decomposition::Workgroup { lanes } => {
-                let limit = ctx.limits().max_compute_invocations_per_workgroup;
+                let limits = ctx.limits();
+                let by_memory =
+                    (limits.max_compute_workgroup_storage_size - REQUEST_BYTES) / LOADS_BYTES;
+                let limit = limits.max_compute_invocations_per_workgroup.min(by_memory);
                 assert!(
                     lanes.is_power_of_two() && lanes <= limit,
-                    "lanes per realisation must be a power of two of at most {limit}, not {lanes}"
+                    "lanes per realisation must be a power of two of at most {limit} (this \
+                     device's workgroup size and memory), not {lanes}"
                 );
                 (kernels::SIMULATE_WORKGROUP, ("LANES", lanes))
             }
