@@ -43,6 +43,8 @@ fn load_case(seconds: f64) -> Scenario {
 }
 
 fn main() {
+    // SAFETY: first in `main`, before any other thread exists.
+    unsafe { fowt::gpu::context::private_runtime_dir() };
     let seconds: f64 = std::env::var("FOWT_BENCH_SECONDS")
         .ok()
         .and_then(|s| s.parse().ok())

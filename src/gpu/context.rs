@@ -277,6 +277,27 @@ fn required_limits(adapter: &wgpu::Limits) -> wgpu::Limits {
     }
 }
 
+/// Mesa's Vulkan drivers print an error when XDG_RUNTIME_DIR is unset (batch jobs,
+/// containers) as the GPU backends probe for adapters: point it at a private (0700)
+/// directory under the temporary directory. Nothing is written there by fowt.
+///
+/// # Safety
+/// Sets an environment variable: call it before any other thread exists (first in `main`).
+pub unsafe fn private_runtime_dir() {
+    use std::os::unix::fs::{DirBuilderExt, PermissionsExt};
+    if std::env::var_os("XDG_RUNTIME_DIR").is_some() {
+        return;
+    }
+    let dir = std::env::temp_dir().join("fowt-runtime");
+    let _ = std::fs::DirBuilder::new().mode(0o700).create(&dir);
+    let private = std::fs::metadata(&dir)
+        .is_ok_and(|m| m.is_dir() && m.permissions().mode() & 0o777 == 0o700);
+    if private {
+        // SAFETY: the caller's promise, no other thread exists.
+        unsafe { std::env::set_var("XDG_RUNTIME_DIR", &dir) };
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
