@@ -59,8 +59,8 @@ fn cli_writes_the_same_files_on_every_backend() {
         std::env::temp_dir().join(format!("fowt-ensemble-{backend}-{}", std::process::id()))
     };
     let out = dir("cpu");
-    let run = |backend: &str| {
-        let _ = std::fs::remove_dir_all(dir(backend));
+    let run_with = |backend: &str, extra: &[&str], name: &str| {
+        let _ = std::fs::remove_dir_all(dir(name));
         Command::new(env!("CARGO_BIN_EXE_fowt"))
             .args([
                 "ensemble",
@@ -77,10 +77,12 @@ fn cli_writes_the_same_files_on_every_backend() {
                 backend,
                 "--out",
             ])
-            .arg(dir(backend))
+            .arg(dir(name))
+            .args(extra)
             .output()
             .unwrap()
     };
+    let run = |backend: &str| run_with(backend, &[], backend);
     let cpu = run("cpu");
     assert!(
         cpu.status.success(),
@@ -134,6 +136,30 @@ fn cli_writes_the_same_files_on_every_backend() {
         assert_eq!(gpu_table.checked_rows().unwrap(), 3);
         assert!(gpu_dir.join("timeseries_1.parquet").exists());
         assert!(!gpu_dir.join("timeseries_0.parquet").exists());
+        // Either kernel decomposition on request, with the same numbers to f32 rounding of
+        // sums taken in another order: 10 s of the OC3 case, where the 60 s trajectories of
+        // tests/gpu_parity_step.rs differ from the CPU's by ≤ 1e-4 of their range.
+        for (kernel, says) in [
+            ("thread", "thread per realisation"),
+            ("workgroup", "workgroup of 64 lanes"),
+        ] {
+            let name = format!("gpu-{kernel}");
+            let other = run_with("gpu", &["--gpu-kernel", kernel], &name);
+            let stderr = String::from_utf8_lossy(&other.stderr);
+            assert!(other.status.success() && stderr.contains(says), "{stderr}");
+            let (t, _) =
+                fowt::output::read_parquet(&dir(&name).join("realisations.parquet")).unwrap();
+            let column = |t: &fowt::output::Table, name: &str| match &t.column(name).unwrap().data {
+                fowt::output::ColumnData::F64(v) => v.clone(),
+                other => panic!("{name} is {other:?}"),
+            };
+            for (a, b) in column(&t, "PtfmPitch_mean")
+                .iter()
+                .zip(column(&gpu_table, "PtfmPitch_mean"))
+            {
+                assert!((a - b).abs() <= 1e-4 * b.abs().max(1e-3), "{a} vs {b}");
+            }
+        }
     } else {
         assert_ne!(std::env::var("CI").as_deref(), Ok("true"), "{stderr}");
         assert!(stderr.contains("mesa-vulkan-drivers"), "{stderr}");

@@ -4,7 +4,7 @@ use super::ScenarioArgs;
 use crate::ensemble::Backend as Runner;
 use crate::ensemble::runner::{self, Plan, Progress, Shard};
 use crate::gpu::context::{AdapterChoice, GpuContext};
-use crate::gpu::simulation::{GpuSettings, Simulator};
+use crate::gpu::simulation::{Decomposition, GpuSettings, Simulator};
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
@@ -27,6 +27,19 @@ pub enum Backend {
     Cpu,
 }
 
+/// How the GPU kernel maps realisations onto the device (`gpu::simulation::Decomposition`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
+pub enum GpuKernel {
+    /// The adapter's default: a workgroup per realisation on a hardware GPU, a thread on the
+    /// software adapter.
+    #[default]
+    Auto,
+    /// One invocation per realisation.
+    Thread,
+    /// One workgroup per realisation, its lanes sharing blade elements, strips and lines.
+    Workgroup,
+}
+
 /// Arguments of `fowt ensemble`.
 #[derive(Debug, Args)]
 pub struct EnsembleArgs {
@@ -42,6 +55,9 @@ pub struct EnsembleArgs {
     /// (lavapipe); default: the FOWT_ADAPTER environment variable, else auto.
     #[arg(long)]
     adapter: Option<String>,
+    /// GPU kernel decomposition (benches/ensemble.rs compares them on a device).
+    #[arg(long, value_enum, default_value_t)]
+    gpu_kernel: GpuKernel,
     /// Number of realisations (indices 0..N, each with its own random streams); default: the
     /// scenario's `[ensemble]` study, or 8 seeds of its load case.
     #[arg(long)]
@@ -112,7 +128,16 @@ pub fn run(a: &EnsembleArgs) -> Result<(), Box<dyn std::error::Error>> {
             }
         },
     };
-    let simulator = gpu.as_ref().map(Simulator::new);
+    let simulator = gpu.as_ref().map(|ctx| {
+        Simulator::with_decomposition(
+            ctx,
+            match a.gpu_kernel {
+                GpuKernel::Auto => Decomposition::for_adapter(ctx),
+                GpuKernel::Thread => Decomposition::thread(ctx),
+                GpuKernel::Workgroup => Decomposition::workgroup(),
+            },
+        )
+    });
     if let Some(simulator) = &simulator {
         eprintln!("GPU kernel: {}", simulator.decomposition());
     }

@@ -306,15 +306,28 @@ pub enum Decomposition {
 }
 
 impl Decomposition {
-    /// The default for `ctx`'s adapter: per invocation, 8 a workgroup, on a software
-    /// adapter (whose threads each take whole workgroups: a batch of 64 keeps 8 threads
-    /// busy, not one); per workgroup of 64 lanes (two warps) on a hardware GPU.
+    /// The default for `ctx`'s adapter: [`Decomposition::thread`] on a software adapter,
+    /// [`Decomposition::workgroup`] on a hardware GPU (the module docs say why).
     pub fn for_adapter(ctx: &GpuContext) -> Self {
         if ctx.adapter.is_software() {
-            Self::Thread { workgroup_size: 8 }
+            Self::thread(ctx)
         } else {
-            Self::Workgroup { lanes: 64 }
+            Self::workgroup()
         }
+    }
+
+    /// One invocation per realisation, 8 a workgroup on a software adapter (whose threads
+    /// each take whole workgroups: a batch of 64 keeps 8 threads busy, not one), 64 (two
+    /// warps) on a hardware GPU.
+    pub fn thread(ctx: &GpuContext) -> Self {
+        let workgroup_size = if ctx.adapter.is_software() { 8 } else { 64 };
+        Self::Thread { workgroup_size }
+    }
+
+    /// A workgroup of 64 lanes (two warps) per realisation: each of the NREL 5 MW rotor's 51
+    /// blade elements and the OC3 spar's strips has a lane of its own.
+    pub fn workgroup() -> Self {
+        Self::Workgroup { lanes: 64 }
     }
 
     /// Realisations one workgroup runs.
