@@ -1,7 +1,7 @@
 //! Morison strip loads of a batch of realisations on the GPU: `shaders/morison.wgsl` with
 //! `shaders/waves.wgsl`, the f32 port of [`crate::model::morison::morison_loads`] and
-//! [`Sea::kinematics`], one invocation per realisation (the workgroup-per-realisation
-//! decomposition of DESIGN.md §2 is a later step).
+//! [`Sea::kinematics`], one invocation per realisation (the standalone parity kernel; the
+//! workgroup simulation kernel shares the same `morison_sum` over its lanes).
 //!
 //! The spar's strips and every realisation's sea (its own components and current) are
 //! uploaded once by [`MorisonKernel::new`]; each [`MorisonKernel::run`] uploads one

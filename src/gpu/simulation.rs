@@ -1,5 +1,5 @@
-//! The ensemble simulation on the GPU: `shaders/kernels/simulate.wgsl`, one invocation per
-//! realisation, the f32 port of [`crate::cpu::run`] with the outputs reduced on the device
+//! The ensemble simulation on the GPU: `shaders/kernels/simulate.wgsl` with a thread or a
+//! workgroup per realisation ([`Decomposition`]), the f32 port of [`crate::cpu::run`] with the outputs reduced on the device
 //! as [`crate::ensemble::run_cpu`] reduces them on the host (running statistics per channel,
 //! turning points of the fatigue channels, the full series only for kept realisations).
 //!
