@@ -3,7 +3,7 @@
 // Morison strips l, l + LANES, … (`partial_loads`) — and add their shares in workgroup
 // memory by a tree reduction; lane 0 owns the realisation's state, asks for the evaluations
 // (`next_request`, broadcast through workgroup memory) and does the rest of each one (the
-// rigid body, the outputs, the RK4 bookkeeping: `complete`). Every barrier is reached by
+// rigid body, the outputs, the RK4 bookkeeping: `complete_request`). Every barrier is reached by
 // every lane of the workgroup: the loop's bound is uniform and its exit is taken on the
 // request read with `workgroupUniformLoad`. The warm starts stay consistent because an
 // element, line or strip always falls to the same lane. kernels/simulate.wgsl and
