@@ -106,8 +106,15 @@ impl Fixed {
 /// Number of fixed channels; the line tensions start at this column.
 pub const FIXED_CHANNELS: usize = Fixed::ALL.len();
 
+/// The flexible tower's channels (ElastoDyn names and units), written after the line
+/// tensions when the scenario has tower DOFs: the tower-top fore-aft and side-to-side
+/// deflections (in the tower-base frame) and the four modal coordinates.
+pub const TOWER_CHANNELS: [&str; 6] =
+    ["TTDspFA", "TTDspSS", "Q_TFA1", "Q_TFA2", "Q_TSS1", "Q_TSS2"];
+
 /// The channels written by `fowt run`, in order, for a system with `lines` mooring lines
-/// (the [`Fixed`] channels, FAIRTEN1 … FAIRTENn, ANCHTEN1 … ANCHTENn).
+/// (the [`Fixed`] channels, FAIRTEN1 … FAIRTENn, ANCHTEN1 … ANCHTENn); a scenario with a
+/// flexible tower adds [`TOWER_CHANNELS`] ([`crate::scenario::Scenario::channels`]).
 pub fn channels(lines: usize) -> Vec<Channel> {
     let channel = |name: String, unit| {
         let fatigue = FATIGUE.iter().any(|f| name.starts_with(f));
@@ -123,5 +130,18 @@ pub fn channels(lines: usize) -> Vec<Channel> {
         .collect();
     out.extend((1..=lines).map(|i| channel(format!("FAIRTEN{i}"), "kN")));
     out.extend((1..=lines).map(|i| channel(format!("ANCHTEN{i}"), "kN")));
+    out
+}
+
+/// [`channels`] followed by [`TOWER_CHANNELS`] when `flexible_tower`.
+pub fn with_tower(lines: usize, flexible_tower: bool) -> Vec<Channel> {
+    let mut out = channels(lines);
+    if flexible_tower {
+        out.extend(TOWER_CHANNELS.iter().map(|n| Channel {
+            name: n.to_string(),
+            unit: "m",
+            fatigue: false,
+        }));
+    }
     out
 }

@@ -12,7 +12,7 @@ mod runner;
 
 pub use runner::CpuRunner;
 
-use crate::channels::{FIXED_CHANNELS, Fixed as F, channels};
+use crate::channels::{FIXED_CHANNELS, Fixed as F};
 use crate::ensemble::Prepared;
 use crate::model::bem::RotorState;
 use crate::model::controller;
@@ -51,7 +51,7 @@ pub fn run(s: &Scenario, options: &RunOptions) -> RunOutput {
     match Prepared::new(options.index, inputs, s.clone()) {
         Ok(p) => simulate(&p, options.rotor_locked),
         Err(u) => {
-            let channels = channels(s.mooring.lines.len());
+            let channels = s.channels();
             RunOutput {
                 record: Record {
                     columns: vec![Vec::new(); channels.len()],
@@ -84,11 +84,8 @@ pub fn simulate(p: &Prepared, rotor_locked: bool) -> RunOutput {
     let steps = s.simulation.steps();
     let every = s.simulation.output_every();
     let mut record = Record {
-        channels: channels(sys.mooring.lines.len()),
-        columns: vec![
-            Vec::with_capacity(steps / every + 1);
-            channels(sys.mooring.lines.len()).len()
-        ],
+        channels: s.channels(),
+        columns: vec![Vec::with_capacity(steps / every + 1); s.channels().len()],
     };
     let mut status = Status::Ok;
     for i in 0..=steps {
@@ -161,20 +158,24 @@ fn push_outputs(
 ) {
     let d = &sys.drivetrain;
     let m = coupled::motion(x);
+    let nacelle = coupled::nacelle_motion(sys, x);
     let r = &m.pose.rotation;
-    let shaft = r * sys.rotor.shaft_axis();
+    let shaft = nacelle.pose.rotation * sys.rotor.shaft_axis();
     let apex = r * sys.rotor.apex;
     let omega = m.angular_velocity;
     let last = &ws.last;
-    let apex_acceleration = last.acceleration
+    let mut apex_acceleration = last.acceleration
         + last.angular_acceleration.cross(&apex)
         + omega.cross(&omega.cross(&apex));
+    if let Some(tower) = &sys.tower {
+        apex_acceleration += r * tower.apex_shape(&last.tower_acceleration);
+    }
     let gravity = Vec3::new(0.0, 0.0, -sys.environment.gravity);
     // ElastoDyn's LSShftFxa: what the rotor passes to the shaft, aerodynamic force plus the
     // rotor's weight minus its inertial force, along the shaft.
     let shaft_thrust =
         shaft.dot(&(ws.rotor.wrench.force + d.rotor_mass * (gravity - apex_acceleration)));
-    let apex_velocity = m.point_velocity(&sys.rotor.apex);
+    let apex_velocity = nacelle.point_velocity(&sys.rotor.apex);
     let relative_wind = Vec3::new(last.inflow_speed, 0.0, 0.0) - apex_velocity;
     let speed = x[coupled::ROTOR_SPEED];
     let generator_speed = d.gearbox_ratio * speed;
@@ -218,7 +219,7 @@ fn push_outputs(
         &ws.rotor,
         &state,
         0,
-        &(r.transpose() * (gravity - apex_acceleration)),
+        &(nacelle.pose.rotation.transpose() * (gravity - apex_acceleration)),
     );
     let spin_inertia = d.spin_inertia() * shaft;
     let spin = Spin {
@@ -229,7 +230,7 @@ fn push_outputs(
         },
         spin_up: spin_inertia * last.rotor_acceleration,
     };
-    let base = structural::tower_base_loads(
+    let mut base = structural::tower_base_loads(
         &sys.topside,
         &ws.rotor.wrench,
         &m,
@@ -237,6 +238,17 @@ fn push_outputs(
         sys.environment.gravity,
         &spin,
     );
+    let (q, _) = coupled::tower_states(x);
+    if let Some(tower) = &sys.tower {
+        base = base
+            + tower.base_load_correction(
+                r,
+                sys.environment.gravity,
+                sys.topside.tower_base_z,
+                &q,
+                &last.tower_acceleration,
+            );
+    }
     let body_velocity = r.transpose() * m.velocity;
     let body_acceleration = r.transpose() * last.acceleration;
     v[F::LSShftTq.index()] = lss_torque / 1e3;
@@ -256,6 +268,13 @@ fn push_outputs(
     for (i, l) in ws.mooring.lines.iter().enumerate() {
         v[FIXED_CHANNELS + i] = l.fairlead_tension() / 1e3;
         v[FIXED_CHANNELS + lines + i] = l.anchor_tension() / 1e3;
+    }
+    if let Some(tower) = &sys.tower {
+        let (top, _) = tower.top_deflection(&q);
+        let at = FIXED_CHANNELS + 2 * lines;
+        v[at] = top.x;
+        v[at + 1] = top.y;
+        v[at + 2..at + 6].copy_from_slice(&q);
     }
     for (column, value) in record.columns.iter_mut().zip(v) {
         column.push(value);

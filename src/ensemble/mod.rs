@@ -78,7 +78,7 @@ pub fn run(
         .map(|(p, raw)| reduce(p, raw))
         .collect();
     let mut simulated = simulated.into_iter();
-    let channels = crate::channels::channels(scenario.mooring.lines.len());
+    let channels = scenario.channels();
     Ok(prepared
         .into_iter()
         .map(|p| match p {

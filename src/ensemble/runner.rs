@@ -14,7 +14,6 @@
 //!   belongs to the same scenario, seed and count, and runs only the missing indices of the shard.
 
 use super::{Realisation, Runner, RunnerError, realisations_table};
-use crate::channels::channels;
 use crate::output::Status;
 use crate::output::run::write_record;
 use crate::output::{
@@ -177,7 +176,7 @@ pub fn run(
         .copied()
         .filter(|i| !done.contains(i))
         .collect();
-    let chans = channels(s.mooring.lines.len());
+    let chans = s.channels();
     let mut finished = (shard.len() - pending.len()) as u64;
     let mut diverged = 0;
     for batch in pending.chunks(batch_size.max(1)) {

@@ -28,7 +28,7 @@ use crate::gpu::layout::{
 use crate::model::bem::{
     AXIAL_INDUCTION_RANGE, PHI_EPSILON, TANGENTIAL_INDUCTION_RANGE, WARM_HALF_WIDTHS,
 };
-use crate::model::coupled::STATE_LEN;
+use crate::model::coupled::RIGID_STATE_LEN;
 use crate::model::skew::PITT_PETERS;
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI, TAU};
 
@@ -277,8 +277,9 @@ pub fn table() -> Vec<Constant> {
         // Output channels (src/channels.rs).
         FIXED_CHANNELS,
         MAX_CHANNELS,
-        // The coupled model's state vector (src/model/coupled.rs).
-        STATE_LEN,
+        // The coupled model's state vector (src/model/coupled.rs): the kernel carries the
+        // rigid model's (the flexible tower is on the CPU only for now).
+        RIGID_STATE_LEN,
         // BEM (src/model/bem.rs).
         PHI_EPSILON,
         WARM_HALF_WIDTHS,

@@ -17,6 +17,11 @@
 //! aerodynamic torque that spins the rotor up is taken out of the platform's moment as
 //! `J_spin Ω̇ x_s`, and the spinning parts add the gyroscopic moment `−ω × J_spin Ω x_s`
 //! (switched by `model.gyroscopic`).
+//!
+//! With the flexible tower ([`crate::model::structure::tower`]) the state carries its four
+//! modal coordinates and their rates (zero for the modes switched off); the rotor and nacelle
+//! move with the deflected tower top, and the platform's six equations and the tower's four
+//! are solved together, one 10 × 10 mass matrix per evaluation.
 
 use crate::model::Environment;
 use crate::model::bem::{self, Rotor, RotorLoads, RotorState};
@@ -26,12 +31,19 @@ use crate::model::hydrostatics;
 use crate::model::morison::{self, AdditionalLoads, Morison};
 use crate::model::rigid_body::{self, Drivetrain, MassProperties, Topside};
 use crate::model::spar::Spar;
+use crate::model::structure::tower::{FlexibleTower, TOWER_MODES};
 use crate::model::waves::Sea;
 use crate::model::wind::{Inflow, WindSeries};
 use crate::scenario::Scenario;
 
+/// Number of continuous states of the rigid model (the GPU kernel's state).
+pub const RIGID_STATE_LEN: usize = 14;
+/// Index of the tower's modal coordinates (FA1, FA2, SS1, SS2, m).
+pub const TOWER: usize = 14;
+/// Index of the tower's modal rates.
+pub const TOWER_RATE: usize = TOWER + TOWER_MODES;
 /// Number of continuous states.
-pub const STATE_LEN: usize = 14;
+pub const STATE_LEN: usize = TOWER_RATE + TOWER_MODES;
 /// Index of the first Euler angle.
 pub const ANGLES: usize = 3;
 /// Index of the PRP velocity.
@@ -51,12 +63,33 @@ pub fn dofs(x: &State) -> [f64; 6] {
     std::array::from_fn(|i| x[i])
 }
 
+/// The tower's modal coordinates and rates of a state.
+pub fn tower_states(x: &State) -> ([f64; TOWER_MODES], [f64; TOWER_MODES]) {
+    (
+        std::array::from_fn(|a| x[TOWER + a]),
+        std::array::from_fn(|a| x[TOWER_RATE + a]),
+    )
+}
+
 /// Pose and velocities of a state.
 pub fn motion(x: &State) -> Motion {
     Motion {
         pose: Pose::from_dofs(&dofs(x)),
         velocity: Vec3::new(x[VELOCITY], x[VELOCITY + 1], x[VELOCITY + 2]),
         angular_velocity: Vec3::new(x[OMEGA], x[OMEGA + 1], x[OMEGA + 2]),
+    }
+}
+
+/// The motion of the nacelle frame in state `x` (the rotor and nacelle move with the
+/// deflected tower top, [`FlexibleTower::nacelle_motion`]); the platform's for a rigid tower.
+pub fn nacelle_motion(sys: &System, x: &State) -> Motion {
+    let m = motion(x);
+    match &sys.tower {
+        Some(tower) => {
+            let (q, rate) = tower_states(x);
+            tower.nacelle_motion(&m, &q, &rate)
+        }
+        None => m,
     }
 }
 
@@ -85,6 +118,8 @@ pub struct System {
     pub gyroscopic: bool,
     /// Wind shear exponent.
     pub shear_exponent: f64,
+    /// The flexible tower, `None` for the rigid one.
+    pub tower: Option<FlexibleTower>,
 }
 
 impl System {
@@ -102,6 +137,7 @@ impl System {
             drivetrain: s.drivetrain,
             gyroscopic: s.gyroscopic,
             shear_exponent: s.wind.shear_exponent,
+            tower: s.tower.clone(),
         }
     }
 
@@ -141,6 +177,8 @@ pub struct Evaluation {
     pub angular_acceleration: Vec3,
     /// Rotor acceleration, rad/s².
     pub rotor_acceleration: f64,
+    /// Tower modal accelerations, m/s² (zero for the rigid tower).
+    pub tower_acceleration: [f64; TOWER_MODES],
 }
 
 /// Scratch space of the derivative: the load models' buffers, the mooring warm start and
@@ -219,6 +257,8 @@ pub fn derivative(
     let pose = &m.pose;
     let r = &pose.rotation;
     let omega = m.angular_velocity;
+    let (q, rate) = tower_states(x);
+    let nacelle = nacelle_motion(sys, x);
     let inflow: Inflow = inputs
         .wind
         .inflow_at(t, sys.shear_exponent, sys.rotor.apex.z);
@@ -231,10 +271,15 @@ pub fn derivative(
         &sys.rotor,
         sys.environment.air_density,
         &inflow,
-        &m,
+        &nacelle,
         &rotor_state,
         &mut ws.rotor,
     );
+    if sys.tower.is_some() {
+        // rotor_loads gives the moment about the nacelle frame's origin: move it to the PRP.
+        let arm = nacelle.pose.position - pose.position;
+        ws.rotor.wrench.moment += arm.cross(&ws.rotor.wrench.force);
+    }
     finite(load::AERODYNAMIC, &ws.rotor.wrench)?;
     if !ws.rotor.torque.is_finite() {
         return Err(Failure::NotFinite(load::AERODYNAMIC));
@@ -250,7 +295,7 @@ pub fn derivative(
     finite(load::HYDROSTATIC, &buoyancy)?;
     let angles = [x[ANGLES], x[ANGLES + 1], x[ANGLES + 2]];
     let euler_rates = rigid_body::euler_rates(&angles, &omega).ok_or(Failure::Singular)?;
-    let q = dofs(x);
+    let platform_dofs = dofs(x);
     let qdot = [
         m.velocity.x,
         m.velocity.y,
@@ -266,33 +311,49 @@ pub fn derivative(
     } else {
         (ws.rotor.torque - d.gearbox_ratio * inputs.generator_torque) / d.shaft_inertia()
     };
-    let shaft = r * sys.rotor.shaft_axis();
+    let shaft = nacelle.pose.rotation * sys.rotor.shaft_axis();
     let spin = d.spin_inertia() * shaft;
     let gyroscopic = if sys.gyroscopic {
-        omega.cross(&(spin * x[ROTOR_SPEED]))
+        nacelle.angular_velocity.cross(&(spin * x[ROTOR_SPEED]))
     } else {
         Vec3::zeros()
     };
+    let shaft_moment = gyroscopic + spin * rotor_acceleration;
 
-    let additional = morison::additional_loads(&sys.additional_loads, &q, &qdot);
+    let additional = morison::additional_loads(&sys.additional_loads, &platform_dofs, &qdot);
     finite(load::ADDITIONAL, &additional)?;
+    let g = sys.environment.gravity;
     let mut loads = ws.rotor.wrench
         + ws.mooring.wrench
         + hydro.wrench
         + buoyancy
         + additional
-        + sys.structure.weight(r, sys.environment.gravity);
+        + sys.structure.weight(r, g);
     let inertial = sys.structure.velocity_terms(r, &omega);
     loads.force -= inertial.force;
     loads.moment -= inertial.moment + gyroscopic + spin * rotor_acceleration;
     let mass = sys.structure.mass_matrix(r) + hydro.added_mass;
-    let (acceleration, angular_acceleration) =
-        rigid_body::accelerations(&mass, &loads).ok_or(Failure::Singular)?;
+    let (acceleration, angular_acceleration, tower_acceleration) = match &sys.tower {
+        None => {
+            let (a, alpha) = rigid_body::accelerations(&mass, &loads).ok_or(Failure::Singular)?;
+            (a, alpha, [0.0; TOWER_MODES])
+        }
+        Some(tower) => {
+            let (shift, _) = tower.moments_of(&q);
+            loads.moment += (r * shift).cross(&Vec3::new(0.0, 0.0, -g));
+            let modal =
+                tower.generalised_forces(&ws.rotor.wrench, &shaft_moment, pose, &omega, g, &q);
+            let restoring = tower.restoring(&q, &rate);
+            let forces: [f64; TOWER_MODES] = std::array::from_fn(|a| modal[a] + restoring[a]);
+            flexible_accelerations(tower, &mass, r, &loads, &forces).ok_or(Failure::Singular)?
+        }
+    };
     ws.last = Evaluation {
         inflow_speed: inflow.hub_speed,
         acceleration,
         angular_acceleration,
         rotor_acceleration,
+        tower_acceleration,
     };
 
     let mut dx = [0.0; STATE_LEN];
@@ -306,7 +367,71 @@ pub fn derivative(
         x[ROTOR_SPEED]
     };
     dx[ROTOR_SPEED] = rotor_acceleration;
+    dx[TOWER..TOWER + TOWER_MODES].copy_from_slice(&rate);
+    dx[TOWER_RATE..TOWER_RATE + TOWER_MODES].copy_from_slice(&tower_acceleration);
     Ok(dx)
+}
+
+/// Fixed-point iterations of [`settle_tower`]: the modal loads depend on the deflection only
+/// through the rotor's displacement, so each iteration gains about the ratio of the rotor's
+/// aerodynamic stiffness to the tower's (< 1e-2); three leave < 1e-6 of the deflection.
+const SETTLE_ITERATIONS: usize = 3;
+
+/// State `x` with the tower deflected statically under the loads of (t, x) at rest (modal
+/// rates zero): `q ← q + K⁻¹ r`, r the modal equations' residual with the evaluation's
+/// accelerations ([`FlexibleTower::static_step`]). The start of a run, so that the tower does
+/// not ring from a release undeflected under the rotor's thrust and weight.
+pub fn settle_tower(sys: &System, inputs: &Inputs, t: f64, x: &State) -> Result<State, Failure> {
+    let mut x = *x;
+    let Some(tower) = &sys.tower else {
+        return Ok(x);
+    };
+    let mut ws = Workspace::new(sys);
+    x[TOWER_RATE..].fill(0.0);
+    for _ in 0..SETTLE_ITERATIONS {
+        derivative(sys, inputs, t, &x, &mut ws)?;
+        let to_body = motion(&x).pose.rotation.transpose();
+        let last = &ws.last;
+        let step = tower.static_step(
+            &(to_body * last.acceleration),
+            &(to_body * last.angular_acceleration),
+            &last.tower_acceleration,
+        );
+        for (a, dq) in step.iter().enumerate() {
+            x[TOWER + a] += dq;
+        }
+    }
+    Ok(x)
+}
+
+/// Solves the platform's six equations and the tower's four together,
+/// `[M₆ C; Cᵀ M_q] [a; α; q̈] = [F; M; Q]` with C the coupling of
+/// [`FlexibleTower::coupling`] (module docs of [`crate::model::structure::tower`]).
+fn flexible_accelerations(
+    tower: &FlexibleTower,
+    platform_mass: &nalgebra::Matrix6<f64>,
+    rotation: &crate::model::frame::Mat3,
+    loads: &crate::model::frame::Wrench,
+    modal: &[f64; TOWER_MODES],
+) -> Option<(Vec3, Vec3, [f64; TOWER_MODES])> {
+    const N: usize = 6 + TOWER_MODES;
+    let coupling = tower.coupling(rotation);
+    let mut mass = nalgebra::SMatrix::<f64, N, N>::zeros();
+    mass.fixed_view_mut::<6, 6>(0, 0).copy_from(platform_mass);
+    mass.fixed_view_mut::<6, TOWER_MODES>(0, 6)
+        .copy_from(&coupling);
+    mass.fixed_view_mut::<TOWER_MODES, 6>(6, 0)
+        .copy_from(&coupling.transpose());
+    mass.fixed_view_mut::<TOWER_MODES, TOWER_MODES>(6, 6)
+        .copy_from(&tower.mass);
+    let f = loads.to_array();
+    let rhs = nalgebra::SVector::<f64, N>::from_fn(|i, _| if i < 6 { f[i] } else { modal[i - 6] });
+    let x = mass.cholesky()?.solve(&rhs);
+    Some((
+        Vec3::new(x[0], x[1], x[2]),
+        Vec3::new(x[3], x[4], x[5]),
+        std::array::from_fn(|a| x[6 + a]),
+    ))
 }
 
 #[cfg(test)]

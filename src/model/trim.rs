@@ -221,16 +221,42 @@ pub fn operating_point(s: &Scenario) -> Result<OperatingPoint, TrimError> {
 /// is the scenario's explicit `[initial]` values (the platform at rest at `initial.platform`,
 /// the rotor at `initial.rotor_speed`, the controller initialised at that speed and
 /// `initial.pitch`); `trim` is [`operating_point`].
+///
+/// A flexible tower starts deflected statically under the loads of that state in the mean
+/// wind and still water ([`coupled::settle_tower`]).
 pub fn initial_conditions(s: &Scenario) -> Result<(State, ControllerState), TrimError> {
-    match s.initial.mode {
+    let (x, c) = match s.initial.mode {
         InitialMode::Given => {
             let x = System::initial_state(s);
             let generator_speed = s.drivetrain.gearbox_ratio * x[ROTOR_SPEED];
             let c = ControllerState::initial(&s.controller, generator_speed, s.initial.pitch);
-            Ok((x, c))
+            (x, c)
         }
-        InitialMode::Trim => operating_point(s).map(|p| (p.state, p.controller)),
+        InitialMode::Trim => operating_point(s).map(|p| (p.state, p.controller))?,
+    };
+    if s.tower.is_none() {
+        return Ok((x, c));
     }
+    let sys = System::new(s);
+    let env = &s.environment;
+    let sea = Sea {
+        current: s.current,
+        ..Sea::still(env.water_depth, env.gravity)
+    };
+    let wind = WindSeries::steady(s.wind.speed);
+    let inputs = Inputs {
+        sea: &sea,
+        wind: &wind,
+        generator_torque: c.torque,
+        pitch: c.pitch,
+        rotor_locked: false,
+    };
+    let settled =
+        coupled::settle_tower(&sys, &inputs, 0.0, &x).map_err(|source| TrimError::Loads {
+            dofs: coupled::dofs(&x),
+            source,
+        })?;
+    Ok((settled, c))
 }
 
 /// The platform at rest at `q`, azimuth 0, rotor at `speed`.
@@ -267,7 +293,13 @@ struct Trim<'a> {
 
 impl<'a> Trim<'a> {
     fn new(s: &'a Scenario) -> Self {
-        let sys = System::new(s);
+        // The platform's equilibrium is the rigid model's: the tower's deflection moves the
+        // centre of mass by centimetres, and the tower is settled after
+        // ([`initial_conditions`]).
+        let sys = System {
+            tower: None,
+            ..System::new(s)
+        };
         let env = &s.environment;
         Self {
             s,

@@ -4,7 +4,7 @@
 use super::checks::Checker;
 use super::error::ScenarioError;
 use super::schema::*;
-use super::{Sources, data, mass, steepness, study_build};
+use super::{Sources, data, mass, steepness, structure, study_build};
 use crate::model::Environment;
 use crate::model::bem::Rotor;
 use crate::model::catenary::Mooring;
@@ -12,6 +12,7 @@ use crate::model::controller::ControllerParams;
 use crate::model::morison::{AdditionalLoads, MorisonCoefficients};
 use crate::model::rigid_body::{Drivetrain, MassProperties, Topside};
 use crate::model::spar::Spar;
+use crate::model::structure::tower::FlexibleTower;
 use crate::model::waves::{Current, CurrentProfile};
 use crate::scenario::study::Study;
 
@@ -139,6 +140,8 @@ pub struct Scenario {
     pub topside: Topside,
     /// Rotor and generator inertias and gearbox.
     pub drivetrain: Drivetrain,
+    /// The flexible tower's modes of `[model.dofs]`; `None` for the rigid tower.
+    pub tower: Option<FlexibleTower>,
     /// The ensemble study of the `[ensemble]` section, if any.
     pub study: Option<Study>,
     /// The merged, overridden TOML tree (stored with outputs so a run can be repeated).
@@ -148,6 +151,14 @@ pub struct Scenario {
     /// Warnings of the checks that did not refuse the scenario (e.g. a sea past the design
     /// steepness), for the command line to print once.
     pub warnings: Vec<String>,
+}
+
+impl Scenario {
+    /// The output channels of this scenario's runs: the fixed ones, the line tensions and,
+    /// with a flexible tower, its channels.
+    pub fn channels(&self) -> Vec<crate::channels::Channel> {
+        crate::channels::with_tower(self.mooring.lines.len(), self.tower.is_some())
+    }
 }
 
 /// Checks the file contents and builds the model parameters.
@@ -166,6 +177,14 @@ pub fn build(
     rotor.skewed_wake = f.model.aero.skewed_wake;
     let (structure, topside, drivetrain) =
         mass::structure(&c, &f.turbine, &f.platform.mass, &rotor, &turbine_file)?;
+    let tower = structure::flexible_tower(
+        &c,
+        &f,
+        &turbine_file,
+        &rotor,
+        &drivetrain,
+        environment.gravity,
+    )?;
     let scenario = Scenario {
         seed: f.seed,
         simulation: simulation(&c, &f.simulation)?,
@@ -178,6 +197,7 @@ pub fn build(
         structure,
         topside,
         drivetrain,
+        tower,
         spar: data::spar(&c, &f.platform.geometry, &environment)?,
         morison: data::morison(&c, &f.platform.hydrodynamics)?,
         additional_loads: data::additional_loads(&c, &f.platform.additional_loads)?,

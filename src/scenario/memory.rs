@@ -12,7 +12,6 @@ use super::Scenario;
 use super::environment::WIND_DT;
 use super::error::ScenarioError;
 use super::schema::WaveKind;
-use crate::channels::channels;
 use crate::model::waves::WaveComponent;
 
 /// Memory assumed available when /proc/meminfo cannot be read (not Linux, or no MemAvailable):
@@ -53,7 +52,7 @@ impl Scenario {
         let steps = (sim.total_duration() / sim.dt).round();
         let every = (sim.output_dt / sim.dt).round().max(1.0);
         let samples = (steps / every).floor() + 1.0;
-        let channels = channels(self.mooring.lines.len()).len();
+        let channels = self.channels().len();
         let turbulent = self.wind.ti != 0.0 && self.wind.speed != 0.0;
         let wind_samples = if turbulent {
             (sim.total_duration() / WIND_DT).ceil() + 1.0

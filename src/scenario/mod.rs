@@ -26,6 +26,7 @@ pub mod memory;
 pub mod schema;
 pub mod steepness;
 mod stored;
+mod structure;
 pub mod study;
 mod study_build;
 pub mod tables;

@@ -198,6 +198,42 @@ pub struct ModelFile {
     /// `[model.aero]`: BEM options; absent, the defaults below.
     #[serde(default)]
     pub aero: AeroFile,
+    /// `[model.dofs]`: the flexible structure's DOFs; absent, all off (the rigid model).
+    #[serde(default)]
+    pub dofs: DofsFile,
+}
+
+/// `[model.dofs]`: which flexible-structure DOFs the coupled model carries (ElastoDyn's
+/// TwFADOF1/2, TwSSDOF1/2, FlapDOF1/2, EdgeDOF, DrTrDOF). All off by default for now: the
+/// GPU kernel has the rigid model only, and the verified numbers are the rigid model's. The
+/// blade and drivetrain DOFs are refused until the coupled model has them.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DofsFile {
+    /// Tower fore-aft mode 1 (TwFADOF1).
+    #[serde(default)]
+    pub tower_fa1: bool,
+    /// Tower fore-aft mode 2 (TwFADOF2).
+    #[serde(default)]
+    pub tower_fa2: bool,
+    /// Tower side-to-side mode 1 (TwSSDOF1).
+    #[serde(default)]
+    pub tower_ss1: bool,
+    /// Tower side-to-side mode 2 (TwSSDOF2).
+    #[serde(default)]
+    pub tower_ss2: bool,
+    /// Blade flap mode 1 (FlapDOF1).
+    #[serde(default)]
+    pub flap1: bool,
+    /// Blade flap mode 2 (FlapDOF2).
+    #[serde(default)]
+    pub flap2: bool,
+    /// Blade edge mode 1 (EdgeDOF).
+    #[serde(default)]
+    pub edge1: bool,
+    /// Drivetrain torsion (DrTrDOF).
+    #[serde(default)]
+    pub drivetrain: bool,
 }
 
 /// `[model.aero]`: the BEM options of AeroDyn 15's "Blade-Element/Momentum Theory Options".
@@ -330,6 +366,19 @@ pub struct TurbineFile {
     pub masses: TurbineMassesFile,
     /// `[drivetrain]`.
     pub drivetrain: DrivetrainFile,
+    /// `[structure]`: the flexible structure's data, needed by `[model.dofs]`.
+    #[serde(default)]
+    pub structure: Option<TurbineStructureFile>,
+}
+
+/// `[structure]` of the turbine data file.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TurbineStructureFile {
+    /// The assumed-mode data file (`structure.toml`), relative to the turbine file.
+    pub file: String,
+    /// Which of its towers stands on this platform: `"tower_oc3"` or `"tower_onshore"`.
+    pub tower: String,
 }
 
 /// `[masses]` of the turbine data file.

@@ -250,6 +250,13 @@ impl Runner for Simulator {
         let Some(first) = batch.first() else {
             return Ok(Vec::new());
         };
+        if first.scenario.tower.is_some() {
+            return Err(
+                "the GPU kernel has the rigid tower only: [model.dofs] tower DOFs run \
+                        on the CPU (--backend cpu)"
+                    .into(),
+            );
+        }
         let per_batch = self.realisations_per_batch(&first.scenario);
         let mut out = Vec::with_capacity(batch.len());
         for (part, keep) in batch.chunks(per_batch).zip(keep.chunks(per_batch)) {

@@ -7,10 +7,12 @@
 //!   BModes) and the ElastoDyn polynomial fitted to them;
 //! - [`generalised`]: ElastoDyn's generalised mass, stiffness and damping of the modes;
 //! - [`system`]: the linearised structural model of the land-based turbine and its natural
-//!   modes.
+//!   modes;
+//! - [`tower`]: the flexible tower's modes in the coupled model of the floating turbine.
 
 pub mod beam;
 pub mod floating;
 pub mod generalised;
 pub mod modes;
 pub mod system;
+pub mod tower;
