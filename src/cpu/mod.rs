@@ -240,14 +240,13 @@ fn push_outputs(
     );
     let (q, _) = coupled::tower_states(x);
     if let Some(tower) = &sys.tower {
-        base = base
-            + tower.base_load_correction(
-                r,
-                sys.environment.gravity,
-                sys.topside.tower_base_z,
-                &q,
-                &last.tower_acceleration,
-            );
+        base += tower.base_load_correction(
+            r,
+            sys.environment.gravity,
+            sys.topside.tower_base_z,
+            &q,
+            &last.tower_acceleration,
+        );
     }
     let body_velocity = r.transpose() * m.velocity;
     let body_acceleration = r.transpose() * last.acceleration;
