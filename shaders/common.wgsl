@@ -384,9 +384,30 @@ struct SimParams {
     // OC3's additional linear damping and stiffness, surge..yaw (w of the second unused).
     damping: array<vec4<f32>, 2>,
     stiffness: array<vec4<f32>, 2>,
+    tower: TowerGpu,
 }
 
-// The 14 continuous states (src/model/coupled.rs `State`), w components unused.
+// The flexible tower (src/model/structure/tower.rs `FlexibleTower`, src/gpu/layout.rs
+// `TowerGpu`): per-mode vectors one vec4 per mode (w unused), 4 x 4 matrices as columns,
+// P_a as columns 3a..3a+2 of `centripetal`; all zero for the rigid tower.
+struct TowerGpu {
+    enabled: u32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
+    top: vec4<f32>,
+    top_translation: array<vec4<f32>, 4>,
+    top_rotation: array<vec4<f32>, 4>,
+    first_moment: array<vec4<f32>, 4>,
+    angular_moment: array<vec4<f32>, 4>,
+    centripetal: array<vec4<f32>, 12>,
+    rotor_inertia: array<vec4<f32>, 3>,
+    mass: array<vec4<f32>, 4>,
+    stiffness: array<vec4<f32>, 4>,
+    damping: array<vec4<f32>, 4>,
+}
+
+// The 22 continuous states (src/model/coupled.rs `State`), w components unused.
 struct StateGpu {
     position: vec4<f32>,
     angles: vec4<f32>,
@@ -396,6 +417,9 @@ struct StateGpu {
     speed: f32,
     _pad0: u32,
     _pad1: u32,
+    // Tower modal coordinates FA1, FA2, SS1, SS2 (m) and their rates.
+    tower: vec4<f32>,
+    tower_rate: vec4<f32>,
 }
 
 // One realisation's progress, kept between dispatches: the state at the start of the step,

@@ -3,7 +3,7 @@
 // rotor-speed DOF). Every load model is called as on the CPU and in the same order: rotor
 // (bem.wgsl), mooring (catenary.wgsl), Morison with waves (morison.wgsl, waves.wgsl),
 // hydrostatics (hydrostatics.wgsl), OC3's additional loads, gravity and the rigid-body terms
-// (rigid_body.wgsl). Differences from the CPU:
+// (rigid_body.wgsl), the flexible tower's (tower.wgsl). Differences from the CPU:
 // - the rotor is never locked (the GPU runs ensembles; free decays run on the CPU);
 // - time comes twice: `time` (step · τ + remainder, τ = dt/2) for the wave phases, `t` in f32
 //   seconds for the wind record (its error, ulp(t) times the wind's slope, is below 1e-4 m/s).
@@ -23,6 +23,7 @@ struct Derivative {
     rotor: RotorLoads,
     acceleration: vec3<f32>,
     angular_acceleration: vec3<f32>,
+    tower_acceleration: vec4<f32>,
     rotor_acceleration: f32,
     hub_speed: f32,
     // SIM_CAUSE_NONE, SIM_CAUSE_MOORING (value: line) or SIM_CAUSE_SINGULAR.
@@ -34,14 +35,15 @@ fn pose_of(x: StateGpu) -> PoseInput {
     return PoseInput(vec4<f32>(x.position.xyz, 0.0), vec4<f32>(x.angles.xyz, 0.0));
 }
 
+// The rotor's input: it moves with the nacelle frame (the platform's, for a rigid tower).
 fn bem_input(x: StateGpu, cmd: Commands, hub_speed: f32) -> BemInput {
-    return BemInput(
-        pose_of(x),
-        x.velocity,
-        x.omega,
-        RotorStateGpu(x.azimuth, x.speed, cmd.pitch, 0u),
-        InflowGpu(hub_speed, sim.shear_exponent, bem.apex.z, 0u),
-    );
+    let rotor = RotorStateGpu(x.azimuth, x.speed, cmd.pitch, 0u);
+    let inflow = InflowGpu(hub_speed, sim.shear_exponent, bem.apex.z, 0u);
+    if sim.tower.enabled == 0u {
+        return BemInput(pose_of(x), x.velocity, x.omega, rotor, inflow);
+    }
+    let n = nacelle_of(x);
+    return BemInput(n.pose, vec4<f32>(n.velocity, 0.0), vec4<f32>(n.omega, 0.0), rotor, inflow);
 }
 
 // OC3's F_i = -B_i q'_i - C_i q_i (`additional_loads`).
@@ -82,7 +84,7 @@ fn partial_loads(r: u32, time: Time, t: f32, x: StateGpu, cmd: Commands, first: 
     let input = bem_input(x, cmd, hub_speed(r, t));
     return Loads(
         rotor_sum(input, r, true, first, stride),
-        mooring_sum(r, input.pose, true, first, stride),
+        mooring_sum(r, pose_of(x), true, first, stride),
         morison_sum(morison_frame(morison_input(x, time), r), first, stride),
     );
 }
@@ -96,6 +98,9 @@ fn derivative(r: u32, time: Time, t: f32, x: StateGpu, cmd: Commands, parts: Loa
     ev.hub_speed = hub_speed(r, t);
     let input = bem_input(x, cmd, ev.hub_speed);
     ev.rotor = rotor_total(input, parts.rotor);
+    // rotor_total gives the moment about the nacelle frame's origin: move it to the PRP.
+    let arm = input.pose.translation.xyz - x.position.xyz;
+    ev.rotor.out.moment += vec4<f32>(cross(arm, ev.rotor.out.force.xyz), 0.0);
     let moored = parts.mooring;
     if moored.failed < mooring.lines {
         ev.cause = SIM_CAUSE_MOORING;
@@ -117,10 +122,11 @@ fn derivative(r: u32, time: Time, t: f32, x: StateGpu, cmd: Commands, parts: Loa
 
     ev.rotor_acceleration = (ev.rotor.out.torque - sim.gearbox_ratio * cmd.torque)
         / sim.shaft_inertia;
-    let spin = sim.spin_inertia * (rot * shaft_axis());
+    let nacelle_rot = rotation_matrix(input.pose.rotation.xyz);
+    let spin = sim.spin_inertia * (nacelle_rot * shaft_axis());
     var gyroscopic = vec3<f32>(0.0);
     if sim.gyroscopic != 0u {
-        gyroscopic = cross(omega, spin * x.speed);
+        gyroscopic = cross(input.angular_velocity.xyz, spin * x.speed);
     }
     let buoyant = buoyancy(x.position.xyz, x.angles.xyz);
     var loads = Wrench(ev.rotor.out.force.xyz, ev.rotor.out.moment.xyz);
@@ -143,22 +149,39 @@ fn derivative(r: u32, time: Time, t: f32, x: StateGpu, cmd: Commands, parts: Loa
             k += 1u;
         }
     }
-    let acc = accelerations(mass, loads);
-    if !acc.ok {
+    var modal = vec4<f32>(0.0);
+    if sim.tower.enabled != 0u {
+        let shift = rot * modes_sum(sim.tower.first_moment, x.tower);
+        loads.moment += cross(shift, vec3<f32>(0.0, 0.0, -sim.gravity));
+        let rotor = Wrench(ev.rotor.out.force.xyz, ev.rotor.out.moment.xyz);
+        let shaft_moment = gyroscopic + spin * ev.rotor_acceleration;
+        modal = tower_forces(rotor, shaft_moment, rot, omega, x.tower) + tower_restoring(x);
+    }
+    let b = array<f32, SYSTEM_DOFS>(
+        loads.force.x, loads.force.y, loads.force.z,
+        loads.moment.x, loads.moment.y, loads.moment.z,
+        modal.x, modal.y, modal.z, modal.w,
+    );
+    let solved = cholesky_solve(system_matrix(mass, rot), b);
+    if !solved.ok {
         ev.cause = SIM_CAUSE_SINGULAR;
         return ev;
     }
-    ev.acceleration = acc.linear;
-    ev.angular_acceleration = acc.angular;
+    let a = solved.x;
+    ev.acceleration = vec3<f32>(a[0], a[1], a[2]);
+    ev.angular_acceleration = vec3<f32>(a[3], a[4], a[5]);
+    ev.tower_acceleration = vec4<f32>(a[6], a[7], a[8], a[9]);
     ev.dx = StateGpu(
         x.velocity,
         vec4<f32>(euler.rates, 0.0),
-        vec4<f32>(acc.linear, 0.0),
-        vec4<f32>(acc.angular, 0.0),
+        vec4<f32>(ev.acceleration, 0.0),
+        vec4<f32>(ev.angular_acceleration, 0.0),
         x.speed,
         ev.rotor_acceleration,
         0u,
         0u,
+        x.tower_rate,
+        ev.tower_acceleration,
     );
     return ev;
 }

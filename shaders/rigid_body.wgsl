@@ -1,8 +1,9 @@
 // Rigid-body terms about the PRP, f32: a function-by-function port of
 // src/model/rigid_body.rs (the model paper's eq. 29-37; its module docs have the derivation).
 // 6x6 matrices are `Mat6`, indexed [row][column]; 3x3 ones are WGSL matrices, [column][row].
-// Differences from the CPU: the mass matrix is solved by an unpivoted Cholesky factorisation
-// written out here (nalgebra's on the CPU; the same algorithm), failing on a pivot <= 0; the
+// Differences from the CPU: the mass matrix (with the flexible tower's rows, `MatSys`) is
+// solved by an unpivoted Cholesky factorisation written out here (nalgebra's on the CPU; the
+// same algorithm), failing on a pivot <= 0; the
 // Euler-rate inverse is the closed form of E^-1, failing where cos(pitch) = 0.
 // common.wgsl is prepended by src/gpu/mod.rs.
 
@@ -64,18 +65,23 @@ fn velocity_terms(m: MassGpu, rot: mat3x3<f32>, omega: vec3<f32>) -> Wrench {
     return Wrench(m.mass * cross(omega, cross(omega, rc)), cross(omega, ip * omega));
 }
 
-struct Accelerations {
-    linear: vec3<f32>,
-    angular: vec3<f32>,
+// The coupled system's mass matrix over the platform's six DOFs and the tower's modes
+// (src/model/coupled.rs `flexible_accelerations`), [row][column]; the rigid model fills the
+// tower's block with the identity and no coupling, which leaves the platform's rows of the
+// factorisation and the solution what the 6 x 6 solve gives.
+alias MatSys = array<array<f32, SYSTEM_DOFS>, SYSTEM_DOFS>;
+
+struct Solution {
+    x: array<f32, SYSTEM_DOFS>,
     ok: bool,
 }
 
-// Solves M a = (F, M) by Cholesky (`accelerations`); `ok` is false when M is not positive
-// definite.
-fn accelerations(mass: Mat6, loads: Wrench) -> Accelerations {
-    var l: Mat6;
+// Solves M x = b by Cholesky (`rigid_body::accelerations`, `flexible_accelerations`); `ok`
+// is false when M is not positive definite.
+fn cholesky_solve(mass: MatSys, b: array<f32, SYSTEM_DOFS>) -> Solution {
+    var l: MatSys;
     var ok = true;
-    for (var j = 0u; j < 6u; j++) {
+    for (var j = 0u; j < SYSTEM_DOFS; j++) {
         var d = mass[j][j];
         for (var k = 0u; k < j; k++) {
             d -= l[j][k] * l[j][k];
@@ -83,7 +89,7 @@ fn accelerations(mass: Mat6, loads: Wrench) -> Accelerations {
         ok = ok && d > 0.0;
         let ljj = sqrt(max(d, 1e-30));
         l[j][j] = ljj;
-        for (var i = j + 1u; i < 6u; i++) {
+        for (var i = j + 1u; i < SYSTEM_DOFS; i++) {
             var s = mass[i][j];
             for (var k = 0u; k < j; k++) {
                 s -= l[i][k] * l[j][k];
@@ -91,28 +97,24 @@ fn accelerations(mass: Mat6, loads: Wrench) -> Accelerations {
             l[i][j] = s / ljj;
         }
     }
-    let b = array<f32, 6>(
-        loads.force.x, loads.force.y, loads.force.z,
-        loads.moment.x, loads.moment.y, loads.moment.z,
-    );
-    var y: array<f32, 6>;
-    for (var i = 0u; i < 6u; i++) {
+    var y: array<f32, SYSTEM_DOFS>;
+    for (var i = 0u; i < SYSTEM_DOFS; i++) {
         var s = b[i];
         for (var k = 0u; k < i; k++) {
             s -= l[i][k] * y[k];
         }
         y[i] = s / l[i][i];
     }
-    var x: array<f32, 6>;
-    for (var n = 0u; n < 6u; n++) {
-        let i = 5u - n;
+    var x: array<f32, SYSTEM_DOFS>;
+    for (var n = 0u; n < SYSTEM_DOFS; n++) {
+        let i = SYSTEM_DOFS - 1u - n;
         var s = y[i];
-        for (var k = i + 1u; k < 6u; k++) {
+        for (var k = i + 1u; k < SYSTEM_DOFS; k++) {
             s -= l[k][i] * x[k];
         }
         x[i] = s / l[i][i];
     }
-    return Accelerations(vec3<f32>(x[0], x[1], x[2]), vec3<f32>(x[3], x[4], x[5]), ok);
+    return Solution(x, ok);
 }
 
 struct EulerRates {

@@ -256,7 +256,24 @@ fn rust_layouts() -> Vec<RustLayout> {
             structure,
             topside,
             damping,
-            stiffness
+            stiffness,
+            tower
+        }),
+        rust_layout!(TowerGpu {
+            enabled,
+            _pad0,
+            _pad1,
+            _pad2,
+            top,
+            top_translation,
+            top_rotation,
+            first_moment,
+            angular_moment,
+            centripetal,
+            rotor_inertia,
+            mass,
+            stiffness,
+            damping
         }),
         rust_layout!(StateGpu {
             position,
@@ -266,7 +283,9 @@ fn rust_layouts() -> Vec<RustLayout> {
             azimuth,
             speed,
             _pad0,
-            _pad1
+            _pad1,
+            tower,
+            tower_rate
         }),
         rust_layout!(SimState {
             x,

@@ -45,15 +45,21 @@ fn channel_values(r: u32, t: u32, x: StateGpu, cmd: Commands, ev: Derivative) ->
     var v: array<f32, MAX_CHANNELS>;
     let rot = rotation_matrix(x.angles.xyz);
     let to_body = transpose(rot);
-    let shaft = rot * shaft_axis();
+    let input = bem_input(x, cmd, ev.hub_speed);
+    let nacelle_rot = rotation_matrix(input.pose.rotation.xyz);
+    let shaft = nacelle_rot * shaft_axis();
     let apex = rot * bem.apex.xyz;
     let omega = x.omega.xyz;
-    let apex_acceleration = ev.acceleration + cross(ev.angular_acceleration, apex)
+    var apex_acceleration = ev.acceleration + cross(ev.angular_acceleration, apex)
         + cross(omega, cross(omega, apex));
+    if sim.tower.enabled != 0u {
+        apex_acceleration += rot * tower_apex_shape(ev.tower_acceleration);
+    }
     let specific = vec3<f32>(0.0, 0.0, -sim.gravity) - apex_acceleration;
     // ElastoDyn's LSShftFxa: aerodynamic force plus the rotor's weight less its inertial force.
     let shaft_thrust = dot(shaft, ev.rotor.out.force.xyz + sim.rotor_mass * specific);
-    let relative_wind = vec3<f32>(ev.hub_speed, 0.0, 0.0) - (x.velocity.xyz + cross(omega, apex));
+    let apex_velocity = input.velocity.xyz + cross(input.angular_velocity.xyz, nacelle_rot * bem.apex.xyz);
+    let relative_wind = vec3<f32>(ev.hub_speed, 0.0, 0.0) - apex_velocity;
     let generator_speed = sim.gearbox_ratio * x.speed;
     let lss_torque = ev.rotor.out.torque - sim.rotor_inertia * ev.rotor_acceleration;
     v[CH_Time] = seconds(t);
@@ -72,7 +78,7 @@ fn channel_values(r: u32, t: u32, x: StateGpu, cmd: Commands, ev: Derivative) ->
     v[CH_RotTorq] = lss_torque / 1e3;
     v[CH_RtVAvgxh] = dot(relative_wind, shaft);
     v[CH_LSShftTq] = lss_torque / 1e3;
-    let root = blade_root_moments(bem_input(x, cmd, ev.hub_speed), ev.rotor, to_body * specific);
+    let root = blade_root_moments(input, ev.rotor, transpose(nacelle_rot) * specific);
     v[CH_RootMxb1] = root.x / 1e3;
     v[CH_RootMyb1] = root.y / 1e3;
     let spin = sim.spin_inertia * shaft;
@@ -80,7 +86,7 @@ fn channel_values(r: u32, t: u32, x: StateGpu, cmd: Commands, ev: Derivative) ->
     if sim.gyroscopic != 0u {
         momentum = spin * x.speed;
     }
-    let base = tower_base_loads(
+    var base = tower_base_loads(
         Wrench(ev.rotor.out.force.xyz, ev.rotor.out.moment.xyz),
         rot,
         omega,
@@ -89,6 +95,9 @@ fn channel_values(r: u32, t: u32, x: StateGpu, cmd: Commands, ev: Derivative) ->
         momentum,
         spin * ev.rotor_acceleration,
     );
+    if sim.tower.enabled != 0u {
+        base = wrench_add(base, tower_base_correction(rot, x.tower, ev.tower_acceleration));
+    }
     v[CH_TwrBsFxt] = base.force.x / 1e3;
     v[CH_TwrBsFyt] = base.force.y / 1e3;
     v[CH_TwrBsMxt] = base.moment.x / 1e3;
@@ -103,6 +112,16 @@ fn channel_values(r: u32, t: u32, x: StateGpu, cmd: Commands, ev: Derivative) ->
         let line = line_out[scratch_slot(r, i, sim.lines)];
         v[FIXED_CHANNELS + i] = length(vec2<f32>(line.hf, line.vf)) / 1e3;
         v[FIXED_CHANNELS + sim.lines + i] = length(vec2<f32>(line.ha, line.va)) / 1e3;
+    }
+    if sim.tower.enabled != 0u {
+        // src/channels.rs TOWER_CHANNELS: TTDspFA, TTDspSS, Q_TFA1 .. Q_TSS2.
+        let at = FIXED_CHANNELS + 2u * sim.lines;
+        let top = modes_sum(sim.tower.top_translation, x.tower);
+        v[at] = top.x;
+        v[at + 1u] = top.y;
+        for (var a = 0u; a < 4u; a++) {
+            v[at + 2u + a] = x.tower[a];
+        }
     }
     return v;
 }
@@ -201,12 +220,14 @@ fn fail(s: ptr<function, SimState>, cause: u32, value: f32, step: u32) {
 // Why a new state is not physical any more (src/cpu/mod.rs `absurd`), SIM_CAUSE_NONE if it is.
 fn check_state(s: ptr<function, SimState>, x: StateGpu) {
     let step = (*s).step + 1u;
-    let values = array<f32, RIGID_STATE_LEN>(
+    let values = array<f32, STATE_LEN>(
         x.position.x, x.position.y, x.position.z, x.angles.x, x.angles.y, x.angles.z,
         x.velocity.x, x.velocity.y, x.velocity.z, x.omega.x, x.omega.y, x.omega.z,
         x.azimuth, x.speed,
+        x.tower.x, x.tower.y, x.tower.z, x.tower.w,
+        x.tower_rate.x, x.tower_rate.y, x.tower_rate.z, x.tower_rate.w,
     );
-    for (var i = 0u; i < RIGID_STATE_LEN; i++) {
+    for (var i = 0u; i < STATE_LEN; i++) {
         // No isinf/isnan in WGSL, and implementations may fold them away: a finite f32 is
         // at most 3.4e38, and a NaN fails every comparison.
         if !(abs(values[i]) <= 3.4e38) {

@@ -16,7 +16,7 @@
 //! `@binding(NAME_BINDING)`, except the input and output arrays of the standalone kernels,
 //! at [`INPUT_BINDING`] and [`OUTPUT_BINDING`].
 
-use crate::channels::{FIXED_CHANNELS, Fixed};
+use crate::channels::{FIXED_CHANNELS, Fixed, TOWER_CHANNELS};
 use crate::gpu::layout::{
     BEM_AXIAL_DRAG, BEM_HUB_LOSS, BEM_SKEWED_WAKE, BEM_SWIRL, BEM_TANGENTIAL_DRAG, BEM_TIP_LOSS,
     CONTROLLER_CONSTANT_POWER, CONTROLLER_CONSTANT_TORQUE, LINE_INVALID_GEOMETRY,
@@ -28,7 +28,7 @@ use crate::gpu::layout::{
 use crate::model::bem::{
     AXIAL_INDUCTION_RANGE, PHI_EPSILON, TANGENTIAL_INDUCTION_RANGE, WARM_HALF_WIDTHS,
 };
-use crate::model::coupled::RIGID_STATE_LEN;
+use crate::model::coupled::{STATE_LEN, SYSTEM_DOFS};
 use crate::model::skew::PITT_PETERS;
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI, TAU};
 
@@ -105,8 +105,8 @@ pub const KERNEL_WORKGROUP_SIZE: u32 = 64;
 /// Mooring lines the ensemble kernel can hold.
 pub const MAX_LINES: usize = 9;
 /// Channels the ensemble kernel can hold: the fixed ones, a fairlead and an anchor tension
-/// per line.
-pub const MAX_CHANNELS: usize = FIXED_CHANNELS + 2 * MAX_LINES;
+/// per line, the flexible tower's.
+pub const MAX_CHANNELS: usize = FIXED_CHANNELS + 2 * MAX_LINES + TOWER_CHANNELS.len();
 
 /// rad → deg, as `f64::to_degrees`.
 const RAD_TO_DEG: f64 = 180.0 / PI;
@@ -277,9 +277,9 @@ pub fn table() -> Vec<Constant> {
         // Output channels (src/channels.rs).
         FIXED_CHANNELS,
         MAX_CHANNELS,
-        // The coupled model's state vector (src/model/coupled.rs): the kernel carries the
-        // rigid model's (the flexible tower is on the CPU only for now).
-        RIGID_STATE_LEN,
+        // The coupled model's state vector and its solved DOFs (src/model/coupled.rs).
+        STATE_LEN,
+        SYSTEM_DOFS,
         // BEM (src/model/bem.rs).
         PHI_EPSILON,
         WARM_HALF_WIDTHS,

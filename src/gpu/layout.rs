@@ -686,9 +686,47 @@ pub struct SimParams {
     pub damping: [[f32; 4]; 2],
     /// OC3 additional linear stiffness, surge..yaw.
     pub stiffness: [[f32; 4]; 2],
+    /// The flexible tower (all zero for the rigid one).
+    pub tower: TowerGpu,
 }
 
-/// The 14 continuous states of [`crate::model::coupled::State`], f32, vec4-padded.
+/// The flexible tower's matrices ([`crate::model::structure::tower::FlexibleTower`]), f32:
+/// every per-mode vector as one vec4 per mode (w unused), every 4 × 4 matrix as its four
+/// columns (mode b's column b).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
+pub struct TowerGpu {
+    /// 1 when any tower mode is a DOF.
+    pub enabled: u32,
+    /// Padding.
+    pub _pad0: u32,
+    /// Padding.
+    pub _pad1: u32,
+    /// Padding.
+    pub _pad2: u32,
+    /// Tower top, body frame, m (w unused).
+    pub top: [f32; 4],
+    /// Tower-top translation per unit coordinate `t_a`.
+    pub top_translation: [[f32; 4]; 4],
+    /// Tower-top rotation per unit coordinate `ω_a`.
+    pub top_rotation: [[f32; 4]; 4],
+    /// `S_a`.
+    pub first_moment: [[f32; 4]; 4],
+    /// `H_a` about the PRP.
+    pub angular_moment: [[f32; 4]; 4],
+    /// `P_a = Σ m T_a rᵀ`, mode a's three columns at `3a..3a + 3`.
+    pub centripetal: [[f32; 4]; 12],
+    /// The rotor's non-spinning inertia about the apex, columns.
+    pub rotor_inertia: [[f32; 4]; 3],
+    /// Generalised mass.
+    pub mass: [[f32; 4]; 4],
+    /// Generalised stiffness.
+    pub stiffness: [[f32; 4]; 4],
+    /// Generalised damping.
+    pub damping: [[f32; 4]; 4],
+}
+
+/// The 22 continuous states of [`crate::model::coupled::State`], f32, vec4-padded.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
 pub struct StateGpu {
@@ -708,6 +746,10 @@ pub struct StateGpu {
     pub _pad0: u32,
     /// Padding.
     pub _pad1: u32,
+    /// Tower modal coordinates FA1, FA2, SS1, SS2, m.
+    pub tower: [f32; 4],
+    /// Their rates, m/s.
+    pub tower_rate: [f32; 4],
 }
 
 /// One realisation's progress between dispatches.

@@ -51,6 +51,8 @@ pub const WIND_WGSL: &str = include_str!("../../shaders/wind.wgsl");
 pub const RIGID_BODY_WGSL: &str = include_str!("../../shaders/rigid_body.wgsl");
 /// `shaders/structural.wgsl`: blade-root and tower-base loads.
 pub const STRUCTURAL_WGSL: &str = include_str!("../../shaders/structural.wgsl");
+/// `shaders/tower.wgsl`: the flexible tower's terms.
+pub const TOWER_WGSL: &str = include_str!("../../shaders/tower.wgsl");
 /// `shaders/coupled.wgsl`: the coupled state derivative.
 pub const COUPLED_WGSL: &str = include_str!("../../shaders/coupled.wgsl");
 /// `shaders/rk4.wgsl`: the RK4 stages.
@@ -138,6 +140,7 @@ pub fn simulation_source(entry: &str) -> String {
         CONTROLLER_WGSL,
         RIGID_BODY_WGSL,
         STRUCTURAL_WGSL,
+        TOWER_WGSL,
         COUPLED_WGSL,
         RK4_WGSL,
         kernels::SIMULATE,

@@ -36,14 +36,14 @@ use crate::model::waves::Sea;
 use crate::model::wind::{Inflow, WindSeries};
 use crate::scenario::Scenario;
 
-/// Number of continuous states of the rigid model (the GPU kernel's state).
-pub const RIGID_STATE_LEN: usize = 14;
 /// Index of the tower's modal coordinates (FA1, FA2, SS1, SS2, m).
 pub const TOWER: usize = 14;
 /// Index of the tower's modal rates.
 pub const TOWER_RATE: usize = TOWER + TOWER_MODES;
 /// Number of continuous states.
 pub const STATE_LEN: usize = TOWER_RATE + TOWER_MODES;
+/// DOFs solved together each evaluation: the platform's six and the tower's modes.
+pub const SYSTEM_DOFS: usize = 6 + TOWER_MODES;
 /// Index of the first Euler angle.
 pub const ANGLES: usize = 3;
 /// Index of the PRP velocity.
@@ -414,7 +414,7 @@ fn flexible_accelerations(
     loads: &crate::model::frame::Wrench,
     modal: &[f64; TOWER_MODES],
 ) -> Option<(Vec3, Vec3, [f64; TOWER_MODES])> {
-    const N: usize = 6 + TOWER_MODES;
+    const N: usize = SYSTEM_DOFS;
     let coupling = tower.coupling(rotation);
     let mut mass = nalgebra::SMatrix::<f64, N, N>::zeros();
     mass.fixed_view_mut::<6, 6>(0, 0).copy_from(platform_mass);

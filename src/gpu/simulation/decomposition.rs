@@ -9,7 +9,7 @@ use crate::gpu::context::GpuContext;
 /// layout by tests/gpu_layout.rs).
 pub const LOADS_BYTES: u32 = 160;
 /// The `Request` of [`LOADS_BYTES`]' note, bytes.
-pub const REQUEST_BYTES: u32 = 112;
+pub const REQUEST_BYTES: u32 = 144;
 
 /// How the simulation kernel maps realisations onto the device (the module docs).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

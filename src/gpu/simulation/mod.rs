@@ -57,7 +57,6 @@ pub use budget::{HARDWARE_STEPS_PER_DISPATCH, trips_per_evaluation};
 pub use decomposition::{Decomposition, LOADS_BYTES, REQUEST_BYTES};
 pub use memory::memory_per_realisation;
 
-use crate::channels::channels;
 use crate::ensemble::{Prepared, Raw, Runner, RunnerError};
 use crate::gpu::buffers::{
     bind_group, compute_pipeline_with, encode_dispatches, entry, workgroups,
@@ -179,7 +178,7 @@ impl Simulator {
         let binding = limits
             .max_storage_buffer_binding_size
             .min(limits.max_buffer_size) as usize;
-        let chans = channels(scenario.mooring.lines.len());
+        let chans = scenario.channels();
         let fatigue = chans.iter().filter(|c| c.fatigue).count().max(1);
         let capacity = self.settings.turning_capacity.max(2);
         let by_binding = binding / (fatigue * capacity * size_of::<f32>());
@@ -250,13 +249,6 @@ impl Runner for Simulator {
         let Some(first) = batch.first() else {
             return Ok(Vec::new());
         };
-        if first.scenario.tower.is_some() {
-            return Err(
-                "the GPU kernel has the rigid tower only: [model.dofs] tower DOFs run \
-                        on the CPU (--backend cpu)"
-                    .into(),
-            );
-        }
         let per_batch = self.realisations_per_batch(&first.scenario);
         let mut out = Vec::with_capacity(batch.len());
         for (part, keep) in batch.chunks(per_batch).zip(keep.chunks(per_batch)) {

@@ -7,7 +7,6 @@
 
 use super::Simulator;
 use super::upload::Outputs;
-use crate::channels::channels;
 use crate::ensemble::Raw;
 use crate::gpu::buffers::{read_back, staging_for};
 use crate::gpu::context::GpuError;
@@ -82,7 +81,7 @@ fn cause(s: &SimState, draft: f64) -> String {
 
 /// The raw output of each realisation of a finished batch, in batch order.
 pub(super) fn collect(scenario: &Scenario, params: &SimParams, rb: &Readback) -> Vec<Raw> {
-    let chans = channels(scenario.mooring.lines.len());
+    let chans = scenario.channels();
     let draft = -scenario.spar.z[0];
     let n = rb.states.len();
     rb.states

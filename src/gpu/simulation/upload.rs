@@ -4,7 +4,6 @@
 //! scratch buffers the kernel fills.
 
 use super::Simulator;
-use crate::channels::channels;
 use crate::ensemble::Prepared;
 use crate::gpu::bem::RotorData;
 use crate::gpu::buffers::{
@@ -20,15 +19,18 @@ use crate::gpu::context::GpuError;
 use crate::gpu::hydrostatics::spar_sections;
 use crate::gpu::layout::{
     ChannelStats, ControllerGpu, HydrostaticsParams, LineOutput, MassGpu, MorisonParams, Params,
-    SIM_NOT_KEPT, SimParams, SimState, StateGpu, TurningMeta,
+    SIM_NOT_KEPT, SimParams, SimState, StateGpu, TowerGpu, TurningMeta,
 };
 use crate::gpu::morison::{SeaData, strips};
 use crate::gpu::wind::WindTables;
 use crate::model::coupled::{self, System};
 use crate::model::divergence::{MAX_ROTOR_RPM, MAX_TILT_DEG};
+use crate::model::frame::{Mat3, Vec3};
 use crate::model::rigid_body::MassProperties;
+use crate::model::structure::tower::{FlexibleTower, TOWER_MODES};
 use crate::model::wind::WindSeries;
 use crate::scenario::Scenario;
+use nalgebra::Matrix4;
 
 /// What one batch uploads.
 pub(super) struct Batch<'b> {
@@ -83,11 +85,13 @@ impl StateGpu {
             omega: v(coupled::OMEGA),
             azimuth: x[coupled::AZIMUTH] as f32,
             speed: x[coupled::ROTOR_SPEED] as f32,
+            tower: std::array::from_fn(|a| x[coupled::TOWER + a] as f32),
+            tower_rate: std::array::from_fn(|a| x[coupled::TOWER_RATE + a] as f32),
             ..Default::default()
         }
     }
 
-    /// The 14 states, f64.
+    /// The states, f64.
     pub fn state(&self) -> coupled::State {
         let mut x = [0.0; coupled::STATE_LEN];
         for i in 0..3 {
@@ -98,7 +102,43 @@ impl StateGpu {
         }
         x[coupled::AZIMUTH] = self.azimuth as f64;
         x[coupled::ROTOR_SPEED] = self.speed as f64;
+        for a in 0..TOWER_MODES {
+            x[coupled::TOWER + a] = self.tower[a] as f64;
+            x[coupled::TOWER_RATE + a] = self.tower_rate[a] as f64;
+        }
         x
+    }
+}
+
+impl TowerGpu {
+    /// `tower`, f32; all zero (disabled) for the rigid tower.
+    pub fn new(tower: Option<&FlexibleTower>) -> Self {
+        let Some(t) = tower else {
+            return Self::default();
+        };
+        let v = |v: &Vec3| [v.x as f32, v.y as f32, v.z as f32, 0.0];
+        let columns = |m: &Matrix4<f64>| -> [[f32; 4]; 4] {
+            std::array::from_fn(|b| std::array::from_fn(|a| m[(a, b)] as f32))
+        };
+        let mat3 = |m: &Mat3| -> [[f32; 4]; 3] {
+            std::array::from_fn(|j| [m[(0, j)] as f32, m[(1, j)] as f32, m[(2, j)] as f32, 0.0])
+        };
+        let modes =
+            |f: &[Vec3; TOWER_MODES]| -> [[f32; 4]; 4] { std::array::from_fn(|a| v(&f[a])) };
+        Self {
+            enabled: 1,
+            top: v(&t.top),
+            top_translation: modes(&t.top_translation),
+            top_rotation: modes(&t.top_rotation),
+            first_moment: modes(&t.first_moment),
+            angular_moment: modes(&t.angular_moment),
+            centripetal: std::array::from_fn(|k| mat3(&t.centripetal[k / 3])[k % 3]),
+            rotor_inertia: mat3(&t.rotor_inertia),
+            mass: columns(&t.mass),
+            stiffness: columns(&t.stiffness),
+            damping: columns(&t.damping),
+            ..Default::default()
+        }
     }
 }
 
@@ -114,7 +154,7 @@ pub(super) fn sim_params(s: &Scenario, sys: &System, realisations: usize) -> Sim
             [v[4] as f32, v[5] as f32, 0.0, 0.0],
         ]
     };
-    let chans = channels(sys.mooring.lines.len());
+    let chans = s.channels();
     SimParams {
         realisations: realisations as u32,
         total_steps,
@@ -144,6 +184,7 @@ pub(super) fn sim_params(s: &Scenario, sys: &System, realisations: usize) -> Sim
         topside: MassGpu::new(&sys.topside.mass),
         damping: diagonal(&sys.additional_loads.damping),
         stiffness: diagonal(&sys.additional_loads.stiffness),
+        tower: TowerGpu::new(sys.tower.as_ref()),
         ..Default::default()
     }
 }
@@ -186,7 +227,9 @@ impl Simulator {
         let controller = ControllerGpu::new(&b.scenario.controller);
         let controller = uniform(device, "controller", &controller);
         let sim = uniform(device, "sim params", b.params);
-        let fatigue: Vec<u32> = channels(sys.mooring.lines.len())
+        let fatigue: Vec<u32> = b
+            .scenario
+            .channels()
             .iter()
             .enumerate()
             .filter(|(_, c)| c.fatigue)

@@ -103,9 +103,9 @@ pub struct FlexibleTower {
     /// `H_a` about the PRP, kg·m.
     pub angular_moment: [Vec3; TOWER_MODES],
     /// `Σ_p m_p T_a(p) r_pᵀ`, for the centripetal force.
-    centripetal: [Mat3; TOWER_MODES],
+    pub centripetal: [Mat3; TOWER_MODES],
     /// The rotor's non-spinning inertia `J` about the apex.
-    rotor_inertia: Mat3,
+    pub rotor_inertia: Mat3,
     /// Generalised mass `M_ab`.
     pub mass: Matrix4<f64>,
     /// Generalised stiffness `K_ab`.

@@ -1,0 +1,113 @@
+//! Parity of the GPU ensemble simulation with the flexible tower (shaders/tower.wgsl, f32,
+//! both decompositions) with the CPU reference (src/model/structure/tower.rs, f64): 30 s
+//! trajectories of the OC3 load case in turbulent wind and an irregular sea with every tower
+//! mode on, the bounds of tests/gpu_parity_step.rs `trajectories` for the platform DOFs and
+//! the tower's channels, and its DEL bound for the fatigue channels (the tower-base moment now
+//! from the flexible model).
+//!
+//! Fails under `CI=true` without an adapter (tests/common); `FOWT_PARITY_SEED` repeats a run.
+
+mod common;
+
+use common::check::{Worst, largest, smallest, zip};
+use common::{RuntimeDir, context, seed};
+use fowt::channels::{PLATFORM_DOFS, TOWER_CHANNELS};
+use fowt::cpu::CpuRunner;
+use fowt::ensemble::{self, Realisation};
+use fowt::gpu::simulation::{Decomposition, Simulator};
+use fowt::output::{Record, Status};
+use fowt::scenario::{self, Scenario};
+use std::path::Path;
+
+/// Realisations per run: each has its own wind and sea, 16 spread the f32 error over enough
+/// histories while keeping lavapipe's share of CI under a minute.
+const REALISATIONS: u64 = 16;
+
+fn load_case(seed: u64) -> Scenario {
+    let sets = [
+        "initial.mode=given".to_string(),
+        "simulation.duration=30".into(),
+        format!("seed={seed}"),
+        "wind.ti=0.14".into(),
+        "waves.hs=4".into(),
+        "waves.tp=10".into(),
+        "waves.components=50".into(),
+        "model.dofs.tower_fa1=true".into(),
+        "model.dofs.tower_fa2=true".into(),
+        "model.dofs.tower_ss1=true".into(),
+        "model.dofs.tower_ss2=true".into(),
+    ];
+    scenario::load(Path::new("scenarios/oc3_hywind.toml"), &sets).expect("load case")
+}
+
+fn series<'a>(r: &'a Realisation, channel: &str) -> &'a [f64] {
+    let record: &Record = r.series.as_ref().expect("kept");
+    record.column(channel).expect("channel")
+}
+
+/// Each channel of `group` within `bound` of the largest range of the group's channels over
+/// the realisation (the scale of tests/gpu_parity_step.rs `trajectories`).
+fn compare_group(gpu: &[Realisation], cpu: &[Realisation], group: &[&str], bound: f64) {
+    let range = |r: &Realisation, channel: &str| {
+        let what = format!("{channel} CPU samples of realisation {}", r.index);
+        let x = series(r, channel);
+        largest(&what, x.iter().copied()) - smallest(&what, x.iter().copied())
+    };
+    for channel in group {
+        let mut worst = Worst::new(format!(
+            "30 s {channel}, of its group's largest range (realisation, sample)"
+        ));
+        for (g, c) in zip("realisations", gpu, cpu) {
+            let scale = largest("ranges", group.iter().map(|k| range(c, k)));
+            let scale = scale.max(f64::MIN_POSITIVE);
+            for (k, (a, b)) in zip(channel, series(g, channel), series(c, channel)).enumerate() {
+                worst.compare(*a, *b, scale, (g.index, k));
+            }
+        }
+        println!("{worst}");
+        worst.assert_within(bound);
+    }
+}
+
+fn trajectories(sim: &Simulator, seed: u64) {
+    let s = load_case(seed);
+    let indices: Vec<u64> = (0..REALISATIONS).collect();
+    let gpu = ensemble::run(sim, &s, &indices, &indices).expect("GPU run");
+    let cpu = ensemble::run(&CpuRunner, &s, &indices, &indices).expect("CPU run");
+    for (g, c) in zip("GPU vs CPU realisations", &gpu, &cpu) {
+        assert_eq!(g.index, c.index, "realisation order");
+        assert_eq!(c.status, Status::Ok, "CPU realisation {}", c.index);
+        assert_eq!(g.status, Status::Ok, "GPU realisation {}", g.index);
+    }
+    // 1e-3, tests/gpu_parity_step.rs `trajectories`' bound: the tower adds four modes whose
+    // loads are the rotor's and gravity's, computed from the same f32 inputs.
+    compare_group(&gpu, &cpu, &PLATFORM_DOFS[..3], 1e-3);
+    compare_group(&gpu, &cpu, &PLATFORM_DOFS[3..], 1e-3);
+    compare_group(&gpu, &cpu, &TOWER_CHANNELS, 1e-3);
+    // DELs as tests/gpu_parity_step.rs: 1e-2 relative.
+    let mut worst = Worst::new("30 s DELs, relative (realisation, channel, exponent)");
+    for (g, c) in zip("realisations", &gpu, &cpu) {
+        for (k, (dg, dc)) in zip("fatigue channels", &g.dels, &c.dels).enumerate() {
+            for (m, (a, b)) in zip("Wöhler exponents", dg, dc).enumerate() {
+                worst.compare(*a, *b, b.abs(), (g.index, k, m));
+            }
+        }
+    }
+    println!("{worst}");
+    worst.assert_within(1e-2);
+}
+
+#[test]
+fn flexible_tower_trajectories_and_dels_match_the_cpu() {
+    let _runtime = RuntimeDir::set("gpu_parity_tower");
+    let Some(ctx) = context() else { return };
+    let seed = seed();
+    println!("seed {seed} (FOWT_PARITY_SEED={seed} repeats this run)");
+    for d in [
+        Decomposition::Thread { workgroup_size: 8 },
+        Decomposition::Workgroup { lanes: 64 },
+    ] {
+        println!("{d}");
+        trajectories(&Simulator::with_decomposition(&ctx, d), seed);
+    }
+}
