@@ -7,12 +7,9 @@ mod common;
 
 use common::check::{self, Worst};
 use fowt::cpu::decay::free_decay;
+use fowt::cpu::modes::system_modes;
 use fowt::cpu::{RunOptions, run};
-use fowt::model::coupled::{self, Inputs, ROTOR_SPEED, STATE_LEN, System, Workspace};
-use fowt::model::waves::Sea;
-use fowt::model::wind::WindSeries;
 use fowt::scenario::{self, Scenario};
-use nalgebra::DMatrix;
 use std::path::Path;
 
 const ALL_TOWER: [&str; 4] = [
@@ -33,48 +30,6 @@ fn flexible(extra: &[&str]) -> Scenario {
     load(&sets).expect("the flexible scenario loads")
 }
 
-/// The state Jacobian of the parked system (rotor locked, no wind, still water) about rest,
-/// by central differences over every state but the rotor's azimuth and speed.
-fn jacobian(s: &Scenario) -> DMatrix<f64> {
-    let sys = System::new(s);
-    let mut ws = Workspace::new(&sys);
-    let sea = Sea::still(s.environment.water_depth, s.environment.gravity);
-    let wind = WindSeries::steady(0.0);
-    let inputs = Inputs {
-        sea: &sea,
-        wind: &wind,
-        generator_torque: 0.0,
-        pitch: 0.0,
-        rotor_locked: true,
-    };
-    let kept: Vec<usize> = (0..STATE_LEN)
-        .filter(|&i| i != coupled::AZIMUTH && i != ROTOR_SPEED)
-        .collect();
-    let x0 = [0.0; STATE_LEN];
-    let mut f = |x: &[f64; STATE_LEN]| coupled::derivative(&sys, &inputs, 0.0, x, &mut ws).unwrap();
-    DMatrix::from_fn(kept.len(), kept.len(), |i, j| {
-        // Steps of 1e-5 in m, rad, m/s and rad/s: the loads are smooth there and the
-        // truncation error (h²) is far below the frequencies' tolerance.
-        let h = 1e-5;
-        let (mut plus, mut minus) = (x0, x0);
-        plus[kept[j]] += h;
-        minus[kept[j]] -= h;
-        (f(&plus)[kept[i]] - f(&minus)[kept[i]]) / (2.0 * h)
-    })
-}
-
-/// Damped natural frequencies (Hz) of the linearised parked system, ascending.
-fn frequencies(s: &Scenario) -> Vec<f64> {
-    let mut f: Vec<f64> = jacobian(s)
-        .complex_eigenvalues()
-        .iter()
-        .filter(|l| l.im > 0.0)
-        .map(|l| l.im / std::f64::consts::TAU)
-        .collect();
-    f.sort_by(f64::total_cmp);
-    f
-}
-
 /// BModes' first tower bending pair of the OC3-Hywind system (fore-aft, side-to-side; the
 /// tower on the floating platform with the RNA as its tip body), Hz: quoted in
 /// /work/shared/data/nrel5mw/elastodyn_modes.toml [published_frequencies.oc3_hywind] from
@@ -84,16 +39,17 @@ const BMODES_OC3_TOWER_HZ: [f64; 2] = [0.4816, 0.4908];
 
 #[test]
 fn first_tower_modes_on_the_floating_platform_match_bmodes() {
-    let f = frequencies(&flexible(&[]));
-    check::all_finite("frequency", "modes", &f);
-    // Platform modes lie below 0.13 Hz, the second tower modes above 2.5 Hz: the two in
-    // between are the first tower pair.
-    let tower: Vec<f64> = f
-        .iter()
-        .copied()
-        .filter(|&f| (0.3..1.0).contains(&f))
-        .collect();
-    assert_eq!(tower.len(), 2, "first tower pair in {f:?}");
+    let modes = system_modes(&flexible(&[])).expect("linearised");
+    let frequency = |name: &str| {
+        let of: Vec<f64> = modes
+            .iter()
+            .filter(|m| m.coordinate == name)
+            .map(|m| m.frequency_hz)
+            .collect();
+        assert_eq!(of.len(), 1, "one mode of {name} in {modes:?}");
+        check::finite("frequency", name, of[0])
+    };
+    let tower = [frequency("TFA1"), frequency("TSS1")];
     let mut worst = Worst::new("first tower mode vs BModes");
     for (got, want) in check::zip("modes", &tower, &BMODES_OC3_TOWER_HZ) {
         worst.add((got / want - 1.0).abs(), *want);

@@ -2,7 +2,7 @@
 //! linearised frequencies.
 
 use super::{Format, ScenarioArgs};
-use crate::cpu::modes::modes;
+use crate::cpu::modes::{modes, system_modes};
 use serde_json::json;
 
 /// Free-decay amplitudes: 5 m, 5 m, 2 m, 5°, 5°, 5° (small enough to stay linear, large
@@ -13,6 +13,11 @@ const AMPLITUDES: [f64; 6] = [5.0, 5.0, 2.0, 0.0872665, 0.0872665, 0.0872665];
 pub fn run(a: &ScenarioArgs) -> Result<(), Box<dyn std::error::Error>> {
     let s = a.load()?;
     let modes = modes(&s, &AMPLITUDES)?;
+    // With a flexible tower, the coupled model's undamped modes too (platform and tower).
+    let system = match s.tower {
+        Some(_) => system_modes(&s)?,
+        None => Vec::new(),
+    };
     match a.format {
         Format::Json => {
             let rows: Vec<_> = modes
@@ -24,7 +29,12 @@ pub fn run(a: &ScenarioArgs) -> Result<(), Box<dyn std::error::Error>> {
                            "damping_ratio": m.decay.map(|d| d.damping_ratio)})
                 })
                 .collect();
-            println!("{}", serde_json::to_string_pretty(&json!({"modes": rows}))?);
+            let system: Vec<_> = system
+                .iter()
+                .map(|m| json!({"coordinate": m.coordinate, "frequency_hz": m.frequency_hz}))
+                .collect();
+            let out = json!({"modes": rows, "system_modes": system});
+            println!("{}", serde_json::to_string_pretty(&out)?);
         }
         Format::Table => {
             println!(
@@ -39,6 +49,13 @@ pub fn run(a: &ScenarioArgs) -> Result<(), Box<dyn std::error::Error>> {
                     "{:<6} {f:>14.5} {t:>14.2} {:>12.5} {z:>10.4}",
                     m.dof, m.linear_frequency_hz
                 );
+            }
+            if !system.is_empty() {
+                println!("\ncoupled model with its flexible DOFs (undamped, linearised)");
+                println!("{:<10} {:>14}", "mode of", "f (Hz)");
+                for m in &system {
+                    println!("{:<10} {:>14.5}", m.coordinate, m.frequency_hz);
+                }
             }
         }
     }

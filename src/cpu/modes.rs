@@ -8,15 +8,24 @@
 //! (steps 0.01 m and 1e-4 rad), symmetrised. The generalised eigenproblem `K v = ω² M v` is
 //! solved as the symmetric `L⁻¹ K L⁻ᵀ` with `M = L Lᵀ` (Cholesky). Each mode is named after
 //! the DOF that holds most of its kinetic energy `vᵢ (M v)ᵢ`.
+//!
+//! With a flexible tower, [`system_modes`] linearises the whole coupled model instead: the
+//! Jacobian of the accelerations of [`coupled::derivative`] with respect to the platform's
+//! and the tower's coordinates, by central differences about rest (rotor parked, no wind,
+//! still water), gives `A = −M⁻¹K`; the undamped frequencies are `√λ/2π` of the eigenvalues λ
+//! of −A, each mode (by inverse iteration) named after the coordinate with the largest
+//! `M_ii vᵢ²`.
 
 use super::decay::{DOFS, free_decay};
-use crate::model::coupled::{System, Workspace};
+use crate::model::coupled::{self, Inputs, STATE_LEN, System, Workspace};
 use crate::model::frame::{Motion, Pose, Wrench};
+use crate::model::structure::tower::TOWER_MODES;
 use crate::model::waves::Sea;
+use crate::model::wind::WindSeries;
 use crate::model::{catenary, hydrostatics, morison};
 use crate::scenario::Scenario;
 use crate::stats::decay::Decay;
-use nalgebra::{Matrix6, SymmetricEigen};
+use nalgebra::{DMatrix, DVector, Matrix6, SymmetricEigen};
 
 /// One mode.
 #[derive(Debug, Clone, PartialEq)]
@@ -110,4 +119,121 @@ pub fn modes(s: &Scenario, amplitudes: &[f64; 6]) -> Result<Vec<Mode>, String> {
             }
         })
         .collect())
+}
+
+/// The coordinates of the coupled model's linearisation, as [`system_modes`] names them.
+pub const SYSTEM_COORDINATES: [&str; 6 + TOWER_MODES] = [
+    "surge", "sway", "heave", "roll", "pitch", "yaw", "TFA1", "TFA2", "TSS1", "TSS2",
+];
+
+/// One undamped mode of the linearised coupled model.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SystemMode {
+    /// The coordinate holding most of its kinetic energy ([`SYSTEM_COORDINATES`]).
+    pub coordinate: &'static str,
+    /// Hz.
+    pub frequency_hz: f64,
+}
+
+/// Central-difference step of the linearisation, in m and rad: the loads are smooth there and
+/// the truncation error (h²) is far below any frequency's digits that matter.
+const SYSTEM_STEP: f64 = 1e-5;
+
+/// The undamped modes of the coupled model with its flexible DOFs (module docs), ascending;
+/// the tower's coordinates that are switched off are left out.
+pub fn system_modes(s: &Scenario) -> Result<Vec<SystemMode>, String> {
+    let sys = System::new(s);
+    let mut ws = Workspace::new(&sys);
+    let sea = Sea::still(s.environment.water_depth, s.environment.gravity);
+    let wind = WindSeries::steady(0.0);
+    let inputs = Inputs {
+        sea: &sea,
+        wind: &wind,
+        generator_torque: 0.0,
+        pitch: 0.0,
+        rotor_locked: true,
+    };
+    let enabled = sys
+        .tower
+        .as_ref()
+        .map_or([false; TOWER_MODES], |t| t.enabled);
+    let kept: Vec<usize> = (0..6 + TOWER_MODES)
+        .filter(|&c| c < 6 || enabled[c - 6])
+        .collect();
+    let position = |c: usize| if c < 6 { c } else { coupled::TOWER + c - 6 };
+    let acceleration = |c: usize| {
+        if c < 6 {
+            coupled::VELOCITY + c
+        } else {
+            coupled::TOWER_RATE + c - 6
+        }
+    };
+    let n = kept.len();
+    let mut a = DMatrix::zeros(n, n);
+    for (j, &cj) in kept.iter().enumerate() {
+        let mut plus = [0.0; STATE_LEN];
+        let mut minus = [0.0; STATE_LEN];
+        plus[position(cj)] = SYSTEM_STEP;
+        minus[position(cj)] = -SYSTEM_STEP;
+        let fp =
+            coupled::derivative(&sys, &inputs, 0.0, &plus, &mut ws).map_err(|e| e.to_string())?;
+        let fm =
+            coupled::derivative(&sys, &inputs, 0.0, &minus, &mut ws).map_err(|e| e.to_string())?;
+        for (i, &ci) in kept.iter().enumerate() {
+            a[(i, j)] = -(fp[acceleration(ci)] - fm[acceleration(ci)]) / (2.0 * SYSTEM_STEP);
+        }
+    }
+    let mass = system_mass(s, &sys, &kept)?;
+    let mut modes: Vec<SystemMode> = a
+        .complex_eigenvalues()
+        .iter()
+        .map(|lambda| {
+            let v = inverse_iteration(&a, lambda.re);
+            let mv = &mass * &v;
+            let coordinate = (0..n)
+                .max_by(|&i, &j| (v[i] * mv[i]).total_cmp(&(v[j] * mv[j])))
+                .map_or("?", |i| SYSTEM_COORDINATES[kept[i]]);
+            SystemMode {
+                coordinate,
+                frequency_hz: lambda.re.max(0.0).sqrt() / std::f64::consts::TAU,
+            }
+        })
+        .collect();
+    modes.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
+    Ok(modes)
+}
+
+/// The mass matrix at rest over the coordinates `kept` (platform 0..6 with the added mass,
+/// tower modes 6..): the kinetic energy's weights of [`system_modes`].
+fn system_mass(s: &Scenario, sys: &System, kept: &[usize]) -> Result<DMatrix<f64>, String> {
+    let (platform, _) = linearised(s).map_err(|e| format!("linearising the mooring: {e}"))?;
+    let mut full = DMatrix::<f64>::zeros(6 + TOWER_MODES, 6 + TOWER_MODES);
+    full.view_mut((0, 0), (6, 6)).copy_from(&platform);
+    if let Some(tower) = &sys.tower {
+        let c = tower.coupling(&Pose::identity().rotation);
+        full.view_mut((0, 6), (6, TOWER_MODES)).copy_from(&c);
+        full.view_mut((6, 0), (TOWER_MODES, 6))
+            .copy_from(&c.transpose());
+        full.view_mut((6, 6), (TOWER_MODES, TOWER_MODES))
+            .copy_from(&tower.mass);
+    }
+    Ok(full.select_rows(kept).select_columns(kept))
+}
+
+/// The eigenvector of `a` nearest the eigenvalue `lambda`: three steps of inverse iteration
+/// from a uniform start, shifted by 1e-9 of |λ| so that the matrix stays invertible.
+fn inverse_iteration(a: &DMatrix<f64>, lambda: f64) -> DVector<f64> {
+    let n = a.nrows();
+    let shift = lambda + 1e-9 * lambda.abs().max(1e-12);
+    let lu = (a - DMatrix::identity(n, n) * shift).lu();
+    let mut v = DVector::from_element(n, 1.0);
+    for _ in 0..3 {
+        if let Some(next) = lu.solve(&v) {
+            let norm = next.norm();
+            if norm > 0.0 && norm.is_finite() {
+                v = next / norm;
+            }
+        }
+    }
+    v
 }
