@@ -230,3 +230,49 @@ fn dofs_the_coupled_model_lacks_are_refused_by_name() {
         .to_string();
     assert!(err.contains("tower_fa3"), "{err}");
 }
+
+#[test]
+fn the_default_step_integrates_the_tower_modes() {
+    // The design case (turbulent rated wind, JONSWAP Hs 6 m) at the default dt = 0.05 s and
+    // at half of it: RK4's error on a mode of frequency f grows as (2π f dt)⁴, so the first
+    // tower modes (0.48 Hz, 2π f dt = 0.15) are integrated to a fraction of a per cent and
+    // the second ones (2.7 and 4.0 Hz, 0.84 and 1.26, inside RK4's stability limit 2.8) are
+    // damped a little by the scheme.
+    let run_at = |dt: &str| {
+        let s = flexible(&[
+            "simulation.duration=150",
+            "simulation.transient=30",
+            "wind.ti=0.14",
+            "waves.kind=jonswap",
+            "waves.hs=6",
+            "waves.tp=10",
+            &format!("simulation.dt={dt}"),
+        ]);
+        run(&s, &RunOptions::default())
+    };
+    let (default, half) = (run_at("0.05"), run_at("0.025"));
+    let std = |out: &fowt::cpu::RunOutput, name: &str| {
+        let c = out.record.column(name).expect(name);
+        // The samples after the transient (0.1 s apart), as the statistics take them.
+        let tail = &c[300..];
+        check::all_finite(name, "tail", tail);
+        let mean = tail.iter().sum::<f64>() / tail.len() as f64;
+        (tail.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / tail.len() as f64).sqrt()
+    };
+    for (channel, bound) in [
+        // The loads a design is sized by, and the first modes: within 0.5 % (measured here:
+        // TwrBsMyt −0.05 %, TwrBsMxt −0.29 %, TTDspFA −0.05 %, TTDspSS −0.01 %; over 600 s
+        // at dt 0.05 vs 0.0125: TTDspFA −0.04 %, TwrBsMyt −0.04 %, TwrBsMxt +0.3 %).
+        ("TwrBsMyt", 0.005),
+        ("TwrBsMxt", 0.005),
+        ("TTDspFA", 0.005),
+        ("TTDspSS", 0.005),
+        // The second side-to-side mode (4.0 Hz) loses a little of its small response to the
+        // scheme's damping (measured −2.2 % here, −1.8 % over 600 s): within 5 %.
+        ("Q_TSS2", 0.05),
+    ] {
+        let (a, b) = (std(&default, channel), std(&half, channel));
+        let change = check::finite(channel, "std change", a / b - 1.0);
+        assert!(change.abs() < bound, "{channel}: std {a} at dt 0.05, {b} at 0.025");
+    }
+}
