@@ -12,12 +12,14 @@
 //! `FOWT_BENCH_BACKENDS=cpu1,cpu,gpu` (default all three) what runs: `gpu` is the adapter's
 //! default decomposition (`Decomposition::for_adapter`), `gpu-thread:8` one invocation per
 //! realisation, 8 per workgroup, `gpu-workgroup:64` a workgroup of 64 lanes per realisation.
+//! `FOWT_BENCH_MODELS=rigid,tower` (default `rigid`) runs each case on the rigid structure
+//! and with the flexible tower (`[model.dofs]` tower modes 1 and 2 fore-aft and side-to-side
+//! on), in one run.
 //! Each case runs once: an ensemble is long enough to average out the machine's noise.
 
 mod common;
 
 use common::{Timing, describe, timed};
-use fowt::channels::channels;
 use fowt::cpu::CpuRunner;
 use fowt::ensemble;
 use fowt::gpu::GpuContext;
@@ -35,8 +37,9 @@ fn env_list(name: &str, default: &str) -> Vec<String> {
         .collect()
 }
 
-fn load_case(seconds: f64) -> Scenario {
-    let sets = [
+/// The load case on `model`'s structure: `rigid`, or `tower` (every tower mode a DOF).
+fn load_case(seconds: f64, model: &str) -> Scenario {
+    let mut sets = vec![
         format!("simulation.duration={seconds}"),
         "wind.ti=0.14".into(),
         "wind.spectrum=kaimal".into(),
@@ -45,6 +48,14 @@ fn load_case(seconds: f64) -> Scenario {
         "waves.tp=10".into(),
         "simulation.dt=0.05".into(),
     ];
+    match model {
+        "rigid" => {}
+        "tower" => sets.extend(
+            ["tower_fa1", "tower_fa2", "tower_ss1", "tower_ss2"]
+                .map(|d| format!("model.dofs.{d}=true")),
+        ),
+        other => panic!("FOWT_BENCH_MODELS: unknown model {other}"),
+    }
     scenario::load(Path::new("scenarios/oc3_hywind.toml"), &sets).expect("load case")
 }
 
@@ -60,29 +71,7 @@ fn main() {
         .map(|s| s.parse().expect("FOWT_BENCH_N: integers"))
         .collect();
     let backends = env_list("FOWT_BENCH_BACKENDS", "cpu1,cpu,gpu");
-    let s = load_case(seconds);
-    // Memory at the default ten minutes (the wind record grows with the duration).
-    let ten_minutes = load_case(600.0);
-    let sea = ten_minutes.sea(0);
-    let wind = ten_minutes.wind_series(0);
-    let chans = channels(s.mooring.lines.len());
-    let bytes = memory_per_realisation(
-        chans.len(),
-        chans.iter().filter(|c| c.fatigue).count(),
-        s.mooring.lines.len(),
-        s.rotor.num_blades * s.rotor.elements.len(),
-        sea.components.len(),
-        wind.speeds.len(),
-        TURNING_CAPACITY,
-    );
-    println!(
-        "device memory per realisation (600 s): {bytes} bytes ({:.1} KiB) with {} wave \
-         components, a {}-sample wind record and {TURNING_CAPACITY} turning points per fatigue \
-         channel",
-        bytes as f64 / 1024.0,
-        sea.components.len(),
-        wind.speeds.len()
-    );
+    let models = env_list("FOWT_BENCH_MODELS", "rigid");
     let ctx = backends
         .iter()
         .any(|b| b.starts_with("gpu"))
@@ -93,45 +82,79 @@ fn main() {
     let simulators: Vec<(&str, Simulator)> = backends
         .iter()
         .filter_map(|b| Some((b.as_str(), decomposition(b, ctx.as_ref()?)?)))
-        .map(|(b, d)| (b, warmed_up(ctx.as_ref().expect("adapter"), d, &s)))
+        .map(|(b, d)| (b, warmed_up(ctx.as_ref().expect("adapter"), d)))
         .collect();
-    println!("case: {}", describe(&s));
-    for &n in &sizes {
-        let indices: Vec<u64> = (0..n).collect();
-        for backend in &backends {
-            // The rayon pool that ran a CPU backend, as it reports itself.
-            let mut threads = String::new();
-            let mut pool_size = || threads = format!(" ({} threads)", rayon::current_num_threads());
-            let t = timed(|| match backend.as_str() {
-                "cpu1" => {
-                    let pool = rayon::ThreadPoolBuilder::new()
-                        .num_threads(1)
-                        .build()
-                        .expect("pool");
-                    pool.install(|| {
-                        pool_size();
-                        cpu_run(&s, &indices)
-                    })
-                }
-                "cpu" => {
-                    pool_size();
-                    cpu_run(&s, &indices)
-                }
-                gpu if gpu.starts_with("gpu") => {
-                    let (_, simulator) = simulators
-                        .iter()
-                        .find(|(b, _)| *b == gpu)
-                        .expect("simulator");
-                    ensemble::run(simulator, &s, &indices, &[]).expect("GPU run")
-                }
-                other => panic!("FOWT_BENCH_BACKENDS: unknown backend {other}"),
-            });
-            println!(
-                "N = {n:6} {backend:>16}{threads}: {}",
-                rates(&t, n as f64 * s.simulation.total_duration())
-            );
+    for model in &models {
+        let s = load_case(seconds, model);
+        print_memory(&load_case(600.0, model), model);
+        println!("case: ({model}) {}", describe(&s));
+        for &n in &sizes {
+            for backend in &backends {
+                run_case(&s, n, backend, &simulators, model);
+            }
         }
     }
+}
+
+/// Device memory per realisation of a ten-minute case (the wind record grows with the
+/// duration).
+fn print_memory(ten_minutes: &Scenario, model: &str) {
+    let sea = ten_minutes.sea(0);
+    let wind = ten_minutes.wind_series(0);
+    let chans = ten_minutes.channels();
+    let bytes = memory_per_realisation(
+        chans.len(),
+        chans.iter().filter(|c| c.fatigue).count(),
+        ten_minutes.mooring.lines.len(),
+        ten_minutes.rotor.num_blades * ten_minutes.rotor.elements.len(),
+        sea.components.len(),
+        wind.speeds.len(),
+        TURNING_CAPACITY,
+    );
+    println!(
+        "device memory per realisation ({model}, 600 s): {bytes} bytes ({:.1} KiB) with {} \
+         wave components, a {}-sample wind record and {TURNING_CAPACITY} turning points per \
+         fatigue channel",
+        bytes as f64 / 1024.0,
+        sea.components.len(),
+        wind.speeds.len()
+    );
+}
+
+/// One ensemble of `n` realisations of `s` on `backend`, timed and printed.
+fn run_case(s: &Scenario, n: u64, backend: &str, simulators: &[(&str, Simulator)], model: &str) {
+    let indices: Vec<u64> = (0..n).collect();
+    // The rayon pool that ran a CPU backend, as it reports itself.
+    let mut threads = String::new();
+    let mut pool_size = || threads = format!(" ({} threads)", rayon::current_num_threads());
+    let t = timed(|| match backend {
+        "cpu1" => {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(1)
+                .build()
+                .expect("pool");
+            pool.install(|| {
+                pool_size();
+                cpu_run(s, &indices)
+            })
+        }
+        "cpu" => {
+            pool_size();
+            cpu_run(s, &indices)
+        }
+        gpu if gpu.starts_with("gpu") => {
+            let (_, simulator) = simulators
+                .iter()
+                .find(|(b, _)| *b == gpu)
+                .expect("simulator");
+            ensemble::run(simulator, s, &indices, &[]).expect("GPU run")
+        }
+        other => panic!("FOWT_BENCH_BACKENDS: unknown backend {other}"),
+    });
+    println!(
+        "N = {n:6} {backend:>16} {model}{threads}: {}",
+        rates(&t, n as f64 * s.simulation.total_duration())
+    );
 }
 
 /// Realisation-seconds per CPU second and per wall second.
@@ -165,9 +188,9 @@ fn decomposition(backend: &str, ctx: &GpuContext) -> Option<Decomposition> {
 
 /// A simulator for `d`, its kernel compiled and dispatched once: the driver compiles at the
 /// first dispatch, which is not part of the throughput.
-fn warmed_up(ctx: &GpuContext, d: Decomposition, s: &Scenario) -> Simulator {
+fn warmed_up(ctx: &GpuContext, d: Decomposition) -> Simulator {
     let simulator = Simulator::with_decomposition(ctx, d);
-    let step = load_case(s.simulation.dt);
+    let step = load_case(0.05, "rigid");
     let started = Instant::now();
     ensemble::run(&simulator, &step, &[0], &[]).expect("GPU warm-up");
     println!(
