@@ -376,11 +376,14 @@ struct SimParams {
     // First output sample of the analysis window: statistics and turning points from it on,
     // a kept series every sample.
     window_start: u32,
-    _pad1: u32,
+    // Tower-top (yaw bearing) height, body frame, m.
+    tower_top_z: f32,
     _pad2: u32,
-    // The whole floating system and the topside above the tower base.
+    // The whole floating system, the topside above the tower base, the nacelle and rotor on
+    // the yaw bearing.
     structure: MassGpu,
     topside: MassGpu,
+    rna: MassGpu,
     // OC3's additional linear damping and stiffness, surge..yaw (w of the second unused).
     damping: array<vec4<f32>, 2>,
     stiffness: array<vec4<f32>, 2>,
@@ -400,6 +403,8 @@ struct TowerGpu {
     top_rotation: array<vec4<f32>, 4>,
     first_moment: array<vec4<f32>, 4>,
     angular_moment: array<vec4<f32>, 4>,
+    rna_first_moment: array<vec4<f32>, 4>,
+    rna_angular_moment: array<vec4<f32>, 4>,
     centripetal: array<vec4<f32>, 12>,
     rotor_inertia: array<vec4<f32>, 3>,
     mass: array<vec4<f32>, 4>,

@@ -1,6 +1,7 @@
 // Structural load channels of the rigid structure, f32: a port of src/model/structural.rs
 // (its module docs have the frames and equations: ElastoDyn's blade frame, the rigid blade's
-// gravity/inertial and centrifugal terms, Newton-Euler for the topside on the tower base).
+// gravity/inertial and centrifugal terms, Newton-Euler for the topside on the tower base and
+// for the nacelle and rotor on the yaw bearing).
 // Differences from the CPU: blade 1's aerodynamic sums Σ (r - h) dr F_n and Σ (r - h) dr F_t
 // come from `rotor_loads` (shaders/bem.wgsl) instead of the stored element solutions.
 // common.wgsl, bem.wgsl (blade axes, `bem`) and rigid_body.wgsl are prepended by
@@ -31,7 +32,19 @@ fn blade_root_moments(input: BemInput, loads: RotorLoads, specific_force: vec3<f
 // Load of the topside on the tower base (`tower_base_loads`), body axes, about the base
 // point: F = F_aero + m (g - a_cg), M = M_aero,b + (r_cg - r_b) x m (g - a_cg) - I alpha
 // - w x I w - w x h - J Omega' x_s.
-fn tower_base_loads(
+fn tower_base_loads(motion: PartMotion) -> Wrench {
+    return load_below(sim.topside, vec3<f32>(0.0, 0.0, sim.tower_base_z), motion);
+}
+
+// Load of the nacelle and rotor on the yaw bearing (`yaw_bearing_loads`), body axes, about
+// the tower top.
+fn yaw_bearing_loads(motion: PartMotion) -> Wrench {
+    return load_below(sim.rna, vec3<f32>(0.0, 0.0, sim.tower_top_z), motion);
+}
+
+// What `load_below` needs of the evaluation: the rotor's wrench about the PRP, the platform's
+// rotation, angular velocity and accelerations, the spin's momentum and spin-up.
+struct PartMotion {
     aero: Wrench,
     rot: mat3x3<f32>,
     omega: vec3<f32>,
@@ -39,19 +52,22 @@ fn tower_base_loads(
     angular_acceleration: vec3<f32>,
     spin_momentum: vec3<f32>,
     spin_up: vec3<f32>,
-) -> Wrench {
-    let m = sim.topside;
-    let rc = rot * m.cg.xyz;
-    let rb = rot * vec3<f32>(0.0, 0.0, sim.tower_base_z);
-    let a_cg = acceleration + cross(angular_acceleration, rc) + cross(omega, cross(omega, rc));
+}
+
+// Newton-Euler for the rigid part `m` carrying the rotor: its load on the body point `point`
+// below it (`load_below`), body axes.
+fn load_below(m: MassGpu, point: vec3<f32>, p: PartMotion) -> Wrench {
+    let rc = p.rot * m.cg.xyz;
+    let rb = p.rot * point;
+    let a_cg = p.acceleration + cross(p.angular_acceleration, rc) + cross(p.omega, cross(p.omega, rc));
     let specific = m.mass * (vec3<f32>(0.0, 0.0, -sim.gravity) - a_cg);
-    let inertia = rot * mat3_of(m.inertia) * transpose(rot);
-    let force = aero.force + specific;
-    let moment = aero.moment - cross(rb, aero.force) + cross(rc - rb, specific)
-        - inertia * angular_acceleration
-        - cross(omega, inertia * omega)
-        - cross(omega, spin_momentum)
-        - spin_up;
-    let to_body = transpose(rot);
+    let inertia = p.rot * mat3_of(m.inertia) * transpose(p.rot);
+    let force = p.aero.force + specific;
+    let moment = p.aero.moment - cross(rb, p.aero.force) + cross(rc - rb, specific)
+        - inertia * p.angular_acceleration
+        - cross(p.omega, inertia * p.omega)
+        - cross(p.omega, p.spin_momentum)
+        - p.spin_up;
+    let to_body = transpose(p.rot);
     return Wrench(to_body * force, to_body * moment);
 }

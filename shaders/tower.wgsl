@@ -100,16 +100,40 @@ fn tower_apex_shape(x: vec4<f32>) -> vec3<f32> {
         + cross(modes_sum(tw.top_rotation, x), bem.apex.xyz - tw.top.xyz);
 }
 
-// The rigid topside's tower-base load corrected for the deflection q and modal acceleration
-// `accel` (`base_load_correction`), body axes, moment about the tower base.
+// The modal terms of a part's load on the body point `point` below it (`modal_correction`),
+// body axes: -Σ S_a q''_a, -Σ (H_a - r x S_a) q''_a and (Σ S_a q_a) x g_b, the part's
+// moments (first, angular).
+fn modal_correction(
+    first: array<vec4<f32>, 4>,
+    angular: array<vec4<f32>, 4>,
+    rot: mat3x3<f32>,
+    point: vec3<f32>,
+    q: vec4<f32>,
+    accel: vec4<f32>,
+) -> Wrench {
+    let s = modes_sum(first, accel);
+    let h = modes_sum(angular, accel);
+    let gravity = transpose(rot) * vec3<f32>(0.0, 0.0, -sim.gravity);
+    return Wrench(-s, -(h - cross(point, s)) + cross(modes_sum(first, q), gravity));
+}
+
+// The rigid topside's tower-base load's modal correction (`base_load_correction`).
 fn tower_base_correction(rot: mat3x3<f32>, q: vec4<f32>, accel: vec4<f32>) -> Wrench {
     let tw = sim.tower;
-    let rb = vec3<f32>(0.0, 0.0, sim.tower_base_z);
-    let s = modes_sum(tw.first_moment, accel);
-    let h = modes_sum(tw.angular_moment, accel);
-    let shift = modes_sum(tw.first_moment, q);
-    let gravity = transpose(rot) * vec3<f32>(0.0, 0.0, -sim.gravity);
-    return Wrench(-s, -(h - cross(rb, s)) + cross(shift, gravity));
+    let base = vec3<f32>(0.0, 0.0, sim.tower_base_z);
+    return modal_correction(tw.first_moment, tw.angular_moment, rot, base, q, accel);
+}
+
+// The rigid yaw-bearing load as YawBr*p (`yaw_bearing_load`): the RNA's modal terms, the
+// moment about the deflected top, nacelle-frame axes.
+fn yaw_bearing_load(rigid: Wrench, rot: mat3x3<f32>, q: vec4<f32>, accel: vec4<f32>) -> Wrench {
+    let tw = sim.tower;
+    let c = modal_correction(tw.rna_first_moment, tw.rna_angular_moment, rot, tw.top.xyz, q, accel);
+    let t = modes_sum(tw.top_translation, q);
+    let to_nacelle = transpose(rotation_by(modes_sum(tw.top_rotation, q)));
+    let force = rigid.force + c.force;
+    let moment = rigid.moment + c.moment - cross(t, force);
+    return Wrench(to_nacelle * force, to_nacelle * moment);
 }
 
 // The system matrix [M6 C; C^T M_q] with C = [R S; R H] (`flexible_accelerations`); the

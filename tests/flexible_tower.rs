@@ -273,6 +273,36 @@ fn the_default_step_integrates_the_tower_modes() {
     ] {
         let (a, b) = (std(&default, channel), std(&half, channel));
         let change = check::finite(channel, "std change", a / b - 1.0);
-        assert!(change.abs() < bound, "{channel}: std {a} at dt 0.05, {b} at 0.025");
+        assert!(
+            change.abs() < bound,
+            "{channel}: std {a} at dt 0.05, {b} at 0.025"
+        );
     }
+}
+
+#[test]
+fn tower_top_and_base_shear_differ_by_the_tower_weight() {
+    // Newton for the tower alone, rigid, in steady rated wind after the start-up: the mean
+    // fore-aft shear at its base less that at its top (YawBrFxp, the RNA's load on it) is the
+    // tower's weight component along the pitched platform's x axis, m_tower g sin θ (no aero
+    // load on the tower, and the accelerations average out over the steady oscillation).
+    let s = load(&["simulation.duration=120"]).expect("rigid");
+    let out = run(&s, &RunOptions::default());
+    let mean = |name: &str| {
+        let c = out.record.column(name).expect(name);
+        let tail = &c[c.len() / 2..];
+        check::all_finite(name, "tail", tail);
+        tail.iter().sum::<f64>() / tail.len() as f64
+    };
+    let tower_mass = s.topside.mass.mass - s.topside.rna.mass;
+    let pitch = mean("PtfmPitch").to_radians();
+    let expected = tower_mass * s.environment.gravity * pitch.sin() / 1e3;
+    let difference = mean("TwrBsFxt") - mean("YawBrFxp");
+    // 1e-4: in steady wind the platform has settled, its accelerations are noise-level
+    // (measured: 4.8e-8); a sign or frame error in either channel is of order one.
+    let error = check::finite("shear difference", "mean", difference) / expected - 1.0;
+    assert!(
+        error.abs() < 1e-4,
+        "{difference} kN vs m g sin θ = {expected} kN"
+    );
 }

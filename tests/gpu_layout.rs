@@ -251,10 +251,11 @@ fn rust_layouts() -> Vec<RustLayout> {
             blade_first_moment,
             blade_second_moment,
             window_start,
-            _pad1,
+            tower_top_z,
             _pad2,
             structure,
             topside,
+            rna,
             damping,
             stiffness,
             tower
@@ -269,6 +270,8 @@ fn rust_layouts() -> Vec<RustLayout> {
             top_rotation,
             first_moment,
             angular_moment,
+            rna_first_moment,
+            rna_angular_moment,
             centripetal,
             rotor_inertia,
             mass,
@@ -769,7 +772,7 @@ fn channel_columns_are_the_kernels_slots() {
     };
     assert_eq!(u32_of("MAX_CHANNELS"), MAX_CHANNELS);
     assert_eq!(u32_of("FIXED_CHANNELS"), FIXED_CHANNELS);
-    assert_eq!(FIXED_CHANNELS, 30, "the fixed channels of `fowt run`");
+    assert_eq!(FIXED_CHANNELS, 36, "the fixed channels of `fowt run`");
     for &f in Fixed::ALL {
         assert_eq!(u32_of(&format!("CH_{}", f.name())), f.index(), "{f:?}");
     }
@@ -785,6 +788,15 @@ fn channel_columns_are_the_kernels_slots() {
             let anchor = &list[FIXED_CHANNELS + lines + i].name;
             assert_eq!(*anchor, format!("ANCHTEN{}", i + 1));
         }
+        // The flexible tower's channels follow the tensions, as the kernel writes them.
+        let flexible = fowt::channels::with_tower(lines, true);
+        assert!(
+            flexible.len() <= MAX_CHANNELS,
+            "{lines} lines, flexible tower"
+        );
+        for (i, name) in fowt::channels::TOWER_CHANNELS.iter().enumerate() {
+            assert_eq!(flexible[FIXED_CHANNELS + 2 * lines + i].name, *name);
+        }
     }
     use Fixed::*;
     for run in [
@@ -792,6 +804,8 @@ fn channel_columns_are_the_kernels_slots() {
         [PtfmRoll, PtfmPitch, PtfmYaw],
         [PtfmTVxt, PtfmTVyt, PtfmTVzt],
         [PtfmTAxt, PtfmTAyt, PtfmTAzt],
+        [YawBrFxp, YawBrFyp, YawBrFzp],
+        [YawBrMxp, YawBrMyp, YawBrMzp],
     ] {
         let first = run[0].index();
         let columns: Vec<usize> = run.iter().map(|c| c.index()).collect();

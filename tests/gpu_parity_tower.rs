@@ -84,6 +84,10 @@ fn trajectories(sim: &Simulator, seed: u64) {
     compare_group(&gpu, &cpu, &PLATFORM_DOFS[..3], 1e-3);
     compare_group(&gpu, &cpu, &PLATFORM_DOFS[3..], 1e-3);
     compare_group(&gpu, &cpu, &TOWER_CHANNELS, 1e-3);
+    // The loads on the deflected tower top, of their kind's largest range: 1e-3 as well.
+    compare_group(&gpu, &cpu, &["YawBrFxp", "YawBrFyp", "YawBrFzp"], 1e-3);
+    compare_group(&gpu, &cpu, &["YawBrMxp", "YawBrMyp", "YawBrMzp"], 1e-3);
+    compare_group(&gpu, &cpu, &["TwrBsMxt", "TwrBsMyt"], 1e-3);
     // DELs as tests/gpu_parity_step.rs: 1e-2 relative.
     let mut worst = Worst::new("30 s DELs, relative (realisation, channel, exponent)");
     for (g, c) in zip("realisations", &gpu, &cpu) {

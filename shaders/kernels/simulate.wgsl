@@ -86,7 +86,7 @@ fn channel_values(r: u32, t: u32, x: StateGpu, cmd: Commands, ev: Derivative) ->
     if sim.gyroscopic != 0u {
         momentum = spin * x.speed;
     }
-    var base = tower_base_loads(
+    let part = PartMotion(
         Wrench(ev.rotor.out.force.xyz, ev.rotor.out.moment.xyz),
         rot,
         omega,
@@ -95,13 +95,20 @@ fn channel_values(r: u32, t: u32, x: StateGpu, cmd: Commands, ev: Derivative) ->
         momentum,
         spin * ev.rotor_acceleration,
     );
+    var base = tower_base_loads(part);
+    var yaw_bearing = yaw_bearing_loads(part);
     if sim.tower.enabled != 0u {
         base = wrench_add(base, tower_base_correction(rot, x.tower, ev.tower_acceleration));
+        yaw_bearing = yaw_bearing_load(yaw_bearing, rot, x.tower, ev.tower_acceleration);
     }
     v[CH_TwrBsFxt] = base.force.x / 1e3;
     v[CH_TwrBsFyt] = base.force.y / 1e3;
     v[CH_TwrBsMxt] = base.moment.x / 1e3;
     v[CH_TwrBsMyt] = base.moment.y / 1e3;
+    for (var i = 0u; i < 3u; i++) {
+        v[CH_YawBrFxp + i] = yaw_bearing.force[i] / 1e3;
+        v[CH_YawBrMxp + i] = yaw_bearing.moment[i] / 1e3;
+    }
     let body_velocity = to_body * x.velocity.xyz;
     let body_acceleration = to_body * ev.acceleration;
     for (var i = 0u; i < 3u; i++) {

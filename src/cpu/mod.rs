@@ -230,6 +230,14 @@ fn push_outputs(
         },
         spin_up: spin_inertia * last.rotor_acceleration,
     };
+    let mut yaw_bearing = structural::yaw_bearing_loads(
+        &sys.topside,
+        &ws.rotor.wrench,
+        &m,
+        (&last.acceleration, &last.angular_acceleration),
+        sys.environment.gravity,
+        &spin,
+    );
     let mut base = structural::tower_base_loads(
         &sys.topside,
         &ws.rotor.wrench,
@@ -247,6 +255,13 @@ fn push_outputs(
             &q,
             &last.tower_acceleration,
         );
+        yaw_bearing = tower.yaw_bearing_load(
+            &yaw_bearing,
+            r,
+            sys.environment.gravity,
+            &q,
+            &last.tower_acceleration,
+        );
     }
     let body_velocity = r.transpose() * m.velocity;
     let body_acceleration = r.transpose() * last.acceleration;
@@ -257,6 +272,12 @@ fn push_outputs(
     v[F::TwrBsFyt.index()] = base.force.y / 1e3;
     v[F::TwrBsMxt.index()] = base.moment.x / 1e3;
     v[F::TwrBsMyt.index()] = base.moment.y / 1e3;
+    let forces = [F::YawBrFxp, F::YawBrFyp, F::YawBrFzp];
+    let moments = [F::YawBrMxp, F::YawBrMyp, F::YawBrMzp];
+    for i in 0..3 {
+        v[forces[i].index()] = yaw_bearing.force[i] / 1e3;
+        v[moments[i].index()] = yaw_bearing.moment[i] / 1e3;
+    }
     let velocity = [F::PtfmTVxt, F::PtfmTVyt, F::PtfmTVzt];
     let acceleration = [F::PtfmTAxt, F::PtfmTAyt, F::PtfmTAzt];
     for i in 0..3 {

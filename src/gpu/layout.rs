@@ -674,14 +674,16 @@ pub struct SimParams {
     /// Index of the first output sample of the analysis window: statistics and turning points
     /// take the samples from it on, a kept series every sample.
     pub window_start: u32,
-    /// Padding.
-    pub _pad1: u32,
+    /// Tower-top (yaw bearing) height, body frame, m.
+    pub tower_top_z: f32,
     /// Padding.
     pub _pad2: u32,
     /// The whole floating system.
     pub structure: MassGpu,
     /// Tower, nacelle and rotor above the tower base.
     pub topside: MassGpu,
+    /// Nacelle and rotor on the yaw bearing.
+    pub rna: MassGpu,
     /// OC3 additional linear damping, surge..yaw.
     pub damping: [[f32; 4]; 2],
     /// OC3 additional linear stiffness, surge..yaw.
@@ -714,6 +716,10 @@ pub struct TowerGpu {
     pub first_moment: [[f32; 4]; 4],
     /// `H_a` about the PRP.
     pub angular_moment: [[f32; 4]; 4],
+    /// `S_a` of the nacelle and rotor.
+    pub rna_first_moment: [[f32; 4]; 4],
+    /// `H_a` of the nacelle and rotor, about the PRP.
+    pub rna_angular_moment: [[f32; 4]; 4],
     /// `P_a = Σ m T_a rᵀ`, mode a's three columns at `3a..3a + 3`.
     pub centripetal: [[f32; 4]; 12],
     /// The rotor's non-spinning inertia about the apex, columns.

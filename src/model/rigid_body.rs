@@ -116,6 +116,10 @@ pub struct Topside {
     pub mass: MassProperties,
     /// Height of the tower base above the PRP, body frame, m.
     pub tower_base_z: f64,
+    /// Nacelle and rotor (non-spinning), body frame: what stands on the yaw bearing.
+    pub rna: MassProperties,
+    /// Height of the tower top (yaw bearing) above the PRP, body frame, m.
+    pub tower_top_z: f64,
     /// One blade's mass distribution.
     pub blade: BladeMass,
 }

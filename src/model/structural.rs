@@ -18,10 +18,12 @@
 //! spinning body plus its spin's angular momentum). Newton–Euler for it gives the load it puts
 //! on the base: `F = F_aero + m (g − a_cg)` and, about the base point b,
 //! `M = M_aero,b + (r_cg − r_b) × m (g − a_cg) − I α − ω × I ω − ω × h − J Ω̇ x_s`.
+//! The yaw bearing: the same for the nacelle and rotor on the tower top. With the flexible
+//! tower both gain the modal terms of [`crate::model::structure::tower`].
 
 use crate::model::bem::{Rotor, RotorLoads, RotorState};
 use crate::model::frame::{Mat3, Motion, Vec3, Wrench};
-use crate::model::rigid_body::{BladeMass, Topside};
+use crate::model::rigid_body::{BladeMass, MassProperties, Topside};
 
 /// Edgewise and flapwise root moments of one blade, N·m.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -89,15 +91,61 @@ pub fn tower_base_loads(
     gravity: f64,
     spin: &Spin,
 ) -> Wrench {
+    let base = Vec3::new(0.0, 0.0, topside.tower_base_z);
+    load_below(
+        &topside.mass,
+        &base,
+        aero,
+        motion,
+        accelerations,
+        gravity,
+        spin,
+    )
+}
+
+/// Load of the nacelle and rotor on the yaw bearing (ElastoDyn's YawBrF*p, YawBrM*p), in the
+/// platform's body axes, force N and moment N·m about the tower top; arguments as
+/// [`tower_base_loads`].
+pub fn yaw_bearing_loads(
+    topside: &Topside,
+    aero: &Wrench,
+    motion: &Motion,
+    accelerations: (&Vec3, &Vec3),
+    gravity: f64,
+    spin: &Spin,
+) -> Wrench {
+    let top = Vec3::new(0.0, 0.0, topside.tower_top_z);
+    load_below(
+        &topside.rna,
+        &top,
+        aero,
+        motion,
+        accelerations,
+        gravity,
+        spin,
+    )
+}
+
+/// Newton–Euler for the rigid `part` (which carries the rotor, its aerodynamic wrench `aero`
+/// about the PRP and its spin): the load it puts on the body point `point` below it, body
+/// axes (module docs, "Tower base").
+fn load_below(
+    part: &MassProperties,
+    point: &Vec3,
+    aero: &Wrench,
+    motion: &Motion,
+    accelerations: (&Vec3, &Vec3),
+    gravity: f64,
+    spin: &Spin,
+) -> Wrench {
     let (acceleration, angular_acceleration) = accelerations;
     let r: &Mat3 = &motion.pose.rotation;
     let omega = &motion.angular_velocity;
-    let m = &topside.mass;
-    let rc = r * m.cg;
-    let rb = r * Vec3::new(0.0, 0.0, topside.tower_base_z);
+    let rc = r * part.cg;
+    let rb = r * point;
     let a_cg = acceleration + angular_acceleration.cross(&rc) + omega.cross(&omega.cross(&rc));
-    let specific = m.mass * (Vec3::new(0.0, 0.0, -gravity) - a_cg);
-    let inertia = r * m.inertia * r.transpose();
+    let specific = part.mass * (Vec3::new(0.0, 0.0, -gravity) - a_cg);
+    let inertia = r * part.inertia * r.transpose();
     let force = aero.force + specific;
     let moment = aero.moment - rb.cross(&aero.force) + (rc - rb).cross(&specific)
         - inertia * angular_acceleration

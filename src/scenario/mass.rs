@@ -83,12 +83,15 @@ pub(super) fn structure(
         ),
         inertia: Matrix3::from_diagonal(&Vec3::new(0.0, 0.0, nacelle_yaw)),
     });
+    let rna = MassProperties::combine(&parts);
     let dir = turbine_file.parent().unwrap_or(Path::new("."));
     let tower = tables::read_tower_table(&dir.join(&m.tower_table))?;
     parts.push(tower_mass(&tower));
     let topside = Topside {
         mass: MassProperties::combine(&parts),
         tower_base_z: tower.elevation[0],
+        rna,
+        tower_top_z: t.rotor.tower_top_height_m,
         blade: BladeMass {
             mass: blade_mass,
             first_moment: s1,

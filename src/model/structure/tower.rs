@@ -102,6 +102,10 @@ pub struct FlexibleTower {
     pub first_moment: [Vec3; TOWER_MODES],
     /// `H_a` about the PRP, kg·m.
     pub angular_moment: [Vec3; TOWER_MODES],
+    /// `S_a` of the nacelle and rotor alone (the part on the yaw bearing).
+    pub rna_first_moment: [Vec3; TOWER_MODES],
+    /// `H_a` of the nacelle and rotor alone, about the PRP.
+    pub rna_angular_moment: [Vec3; TOWER_MODES],
     /// `Σ_p m_p T_a(p) r_pᵀ`, for the centripetal force.
     pub centripetal: [Mat3; TOWER_MODES],
     /// The rotor's non-spinning inertia `J` about the apex.
@@ -176,15 +180,19 @@ impl FlexibleTower {
             sum_points(&|p| p.mass * p.shapes[a].dot(&p.shapes[b]))
                 + top_rotation[a].dot(&(rotor_inertia * top_rotation[b]))
         });
-        let first_moment =
-            std::array::from_fn(|a| points.iter().map(|p| p.shapes[a] * p.mass).sum());
-        let angular_moment = std::array::from_fn(|a| {
+        let rna = &points[nodes.fraction.len()..];
+        let first = |points: &[Point], a: usize| points.iter().map(|p| p.shapes[a] * p.mass).sum();
+        let angular = |points: &[Point], a: usize| {
             points
                 .iter()
                 .map(|p| p.at.cross(&p.shapes[a]) * p.mass)
                 .sum::<Vec3>()
                 + rotor_inertia * top_rotation[a]
-        });
+        };
+        let first_moment = std::array::from_fn(|a| first(&points, a));
+        let angular_moment = std::array::from_fn(|a| angular(&points, a));
+        let rna_first_moment = std::array::from_fn(|a| first(rna, a));
+        let rna_angular_moment = std::array::from_fn(|a| angular(rna, a));
         let centripetal = std::array::from_fn(|a| {
             points
                 .iter()
@@ -227,6 +235,8 @@ impl FlexibleTower {
             top_rotation,
             first_moment,
             angular_moment,
+            rna_first_moment,
+            rna_angular_moment,
             centripetal,
             rotor_inertia,
             mass,
@@ -338,13 +348,31 @@ impl FlexibleTower {
         q: &[f64; TOWER_MODES],
         accel: &[f64; TOWER_MODES],
     ) -> Wrench {
-        let rb = Vec3::new(0.0, 0.0, base_z);
-        let (s, h) = self.moments_of(accel);
-        let (shift, _) = self.moments_of(q);
-        let gravity = rotation.transpose() * Vec3::new(0.0, 0.0, -g);
+        let moments = (&self.first_moment, &self.angular_moment);
+        modal_correction(moments, rotation, g, &Vec3::new(0.0, 0.0, base_z), q, accel)
+    }
+
+    /// The yaw-bearing load of the rigid nacelle and rotor `rigid` (body axes, moment about
+    /// the undeflected tower top) as ElastoDyn's YawBr*p: with the RNA's share of
+    /// [`Self::base_load_correction`]'s terms, the moment moved to the deflected top
+    /// (`− t × F`) and both turned into the nacelle frame (`R(θ)ᵀ`).
+    pub fn yaw_bearing_load(
+        &self,
+        rigid: &Wrench,
+        rotation: &Mat3,
+        g: f64,
+        q: &[f64; TOWER_MODES],
+        accel: &[f64; TOWER_MODES],
+    ) -> Wrench {
+        let moments = (&self.rna_first_moment, &self.rna_angular_moment);
+        let c = modal_correction(moments, rotation, g, &self.top, q, accel);
+        let (t, theta) = self.top_deflection(q);
+        let force = rigid.force + c.force;
+        let moment = rigid.moment + c.moment - t.cross(&force);
+        let to_nacelle = Rotation3::new(theta).into_inner().transpose();
         Wrench {
-            force: -s,
-            moment: -(h - rb.cross(&s)) + shift.cross(&gravity),
+            force: to_nacelle * force,
+            moment: to_nacelle * moment,
         }
     }
 
@@ -398,5 +426,26 @@ impl FlexibleTower {
         }
         let step = k.lu().solve(&residual).unwrap_or_default();
         [step[0], step[1], step[2], step[3]]
+    }
+}
+
+/// The modal terms of a part's load on the point `point` below it (body axes): `−Σ S_a q̈_a`,
+/// `−Σ (H_a − r × S_a) q̈_a` and `(Σ S_a q_a) × g_b`, with the part's moments `(S, H)`.
+fn modal_correction(
+    (first, angular): (&[Vec3; TOWER_MODES], &[Vec3; TOWER_MODES]),
+    rotation: &Mat3,
+    g: f64,
+    point: &Vec3,
+    q: &[f64; TOWER_MODES],
+    accel: &[f64; TOWER_MODES],
+) -> Wrench {
+    let sum = |v: &[Vec3; TOWER_MODES], x: &[f64; TOWER_MODES]| -> Vec3 {
+        (0..TOWER_MODES).map(|a| v[a] * x[a]).sum()
+    };
+    let (s, h) = (sum(first, accel), sum(angular, accel));
+    let gravity = rotation.transpose() * Vec3::new(0.0, 0.0, -g);
+    Wrench {
+        force: -s,
+        moment: -(h - point.cross(&s)) + sum(first, q).cross(&gravity),
     }
 }
