@@ -21,6 +21,9 @@
 
 @group(MODEL_GROUP) @binding(BEM_BINDING) var<uniform> bem: BemParams;
 @group(MODEL_GROUP) @binding(ELEMENTS_BINDING) var<storage, read> elements: array<BladeElementGpu>;
+// The tower's stations (src/gpu/bem.rs `tower_stations`): (height above the PRP on the body
+// z axis, diameter, drag coefficient, unused), rising.
+@group(MODEL_GROUP) @binding(TOWER_STATIONS_BINDING) var<storage, read> tower_stations: array<vec4<f32>>;
 // Each element's latest inflow angle, blades × elements per realisation: the warm start of
 // the next solve (zero, outside the windmill region, starts cold).
 @group(IO_GROUP) @binding(BEM_PHI_BINDING) var<storage, read_write> bem_phi: array<f32>;
@@ -88,6 +91,79 @@ fn skewed_induction(a: f32, skew: f32, span_ratio: f32, loss: f32, azimuth_from_
         tan_half = tan(0.5 * chi);
     }
     return a * (1.0 + PITT_PETERS * loss * tan_half * span_ratio * cos(azimuth_from_downwind));
+}
+
+// ---- Tower influence: the f32 port of src/model/tower_influence.rs (equations and sources
+// there) ----
+
+// (diameter, drag coefficient) at body height z, linear between the stations; a diameter 0
+// off the tower (below its first station, above its last, or fewer than two stations).
+fn tower_section(z: f32) -> vec2<f32> {
+    let n = arrayLength(&tower_stations);
+    if n < 2u || z < tower_stations[0].x || z > tower_stations[n - 1u].x {
+        return vec2<f32>(0.0);
+    }
+    // The first station above z, at most the last (`partition_point` on the CPU).
+    var i = 1u;
+    while i < n - 1u && tower_stations[i].x <= z {
+        i += 1u;
+    }
+    let lo = tower_stations[i - 1u];
+    let hi = tower_stations[i];
+    let w = (z - lo.x) / (hi.x - lo.x);
+    return vec2<f32>(lo.y + w * (hi.y - lo.y), lo.z + w * (hi.z - lo.z));
+}
+
+// The disturbance as fractions of W, (u/W − 1, v/W), at the normalised position (x̄, ȳ):
+// potential flow under BEM_TOWER_POTENTIAL, Powles' shadow under BEM_TOWER_SHADOW.
+fn tower_disturbance(xbar: f32, ybar: f32, drag: f32) -> vec2<f32> {
+    let r2 = xbar * xbar + ybar * ybar;
+    var d = vec2<f32>(0.0);
+    if (bem.flags & BEM_TOWER_POTENTIAL) != 0u {
+        let r4 = r2 * r2;
+        d.x += (ybar * ybar - xbar * xbar) / r4;
+        d.y -= 2.0 * xbar * ybar / r4;
+    }
+    if (bem.flags & BEM_TOWER_SHADOW) != 0u && xbar > 0.0 {
+        let root = sqrt(sqrt(r2));
+        if abs(ybar) < root {
+            let c = cos(FRAC_PI_2 * ybar / root);
+            d.x += max(-drag / root * c * c, MAX_SHADOW_DEFICIT);
+        }
+    }
+    return d;
+}
+
+// The undisturbed wind `wind` (inertial) at the element at body position `point`, disturbed
+// by the tower on the body z axis, with the relative wind at the tower point (0, 0, point.z)
+// including the platform's motion (src/model/tower_influence.rs `Tower::disturbed_wind`).
+fn tower_disturbed_wind(input: BemInput, frame: RotorFrame, point: vec3<f32>, wind: vec3<f32>) -> vec3<f32> {
+    if (bem.flags & (BEM_TOWER_POTENTIAL | BEM_TOWER_SHADOW)) == 0u {
+        return wind;
+    }
+    let section = tower_section(point.z);
+    let diameter = section.x;
+    if diameter == 0.0 {
+        return wind;
+    }
+    let offset = vec3<f32>(point.x, point.y, 0.0);
+    let clearance = length(offset) - 0.5 * diameter;
+    if clearance > FAR_CLEARANCE * diameter || clearance <= NEAR_CLEARANCE * diameter {
+        return wind;
+    }
+    let arm = frame.rot * vec3<f32>(0.0, 0.0, point.z);
+    let tower_velocity = input.velocity.xyz + cross(input.angular_velocity.xyz, arm);
+    let relative = frame.to_body * (wind - tower_velocity);
+    let normal = vec3<f32>(relative.xy, 0.0);
+    let w = length(normal);
+    if w == 0.0 {
+        return wind;
+    }
+    let x_hat = normal / w;
+    let y_hat = vec3<f32>(-x_hat.y, x_hat.x, 0.0);
+    let scale = 2.0 / diameter;
+    let d = tower_disturbance(scale * dot(offset, x_hat), scale * dot(offset, y_hat), section.y);
+    return wind + frame.rot * (w * (d.x * x_hat + d.y * y_hat));
 }
 
 // Power-law wind speed at height z (src/model/wind.rs `Inflow::speed_at`).
@@ -520,12 +596,14 @@ fn blade_axes_of(input: BemInput, blade: u32) -> BladeAxes {
 // `previous` when `warm`); its force over the element, body axes, is `element_force`.
 fn element_load(input: BemInput, frame: RotorFrame, axes: BladeAxes, i: u32, previous: f32, warm: bool) -> ElementOutput {
     let element = elements[i];
-    let arm = frame.rot * (bem.apex.xyz + axes.span * element.r);
+    let p = bem.apex.xyz + axes.span * element.r;
+    let arm = frame.rot * p;
     let z = input.pose.translation.z + arm.z;
     let wind = vec3<f32>(speed_at(input.inflow, z), 0.0, 0.0);
+    let disturbed = tower_disturbed_wind(input, frame, p, wind);
     let point_velocity = input.velocity.xyz + cross(input.angular_velocity.xyz, arm);
     let spin = cross(frame.xs, axes.span) * input.rotor.speed;
-    let v_rel = frame.to_body * (wind - point_velocity) - spin * element.r;
+    let v_rel = frame.to_body * (disturbed - point_velocity) - spin * element.r;
     let vx = dot(v_rel, axes.normal);
     let vy = -dot(v_rel, axes.tangential);
     let skew = vec2<f32>(frame.skew, axes.azimuth - frame.downwind);

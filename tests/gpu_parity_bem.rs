@@ -208,19 +208,89 @@ fn bem_gpu_matches_cpu_with_skewed_wake() {
 /// The scaled bound of [`bem_gpu_matches_cpu_with_skewed_wake`] (its doc says why).
 const SKEWED_WAKE_BOUND: f64 = 2e-4;
 
+/// [`bem_gpu_matches_cpu`] with the tower's potential flow and Powles shadow (`[model.aero]
+/// tower_potential`, `tower_shadow`, AeroDyn 15 `TwrPotent = TwrShadow = 1`) on the OC3
+/// rotor, on the same bounds: the disturbance adds per element a look-up of the tower's
+/// section, one normalisation and a few products of f32 quantities of order 1 (x̄, ȳ ≈ 2–40,
+/// u/W − 1 ≈ (R_t/r)² ≤ 0.13), which move V_x by a few ulp, rounding of the size already
+/// allowed for. The random states put the blades at any azimuth, so the elements below the
+/// tower's top pass beside it and the potential flow moves them (counted); the upwind rotor
+/// sees no shadow. Measured: see the test's output.
+#[test]
+fn bem_gpu_matches_cpu_with_tower_influence() {
+    let options = [
+        "model.aero.tower_potential=true",
+        "model.aero.tower_shadow=true",
+    ];
+    assert_parity("bem_tower", &options, OPTION_REALISATIONS, BOUND);
+}
+
+/// [`bem_gpu_matches_cpu_with_tower_influence`] for the Powles shadow alone on the OC3 rotor
+/// mirrored downwind of the tower (apex x, precone and shaft tilt reversed, as
+/// tests/tower_influence.rs), where the shadow acts: deficits of 47–50 % of V_x behind the
+/// tower, its width |ȳ| < √r̄ and the −0.5 limit exercised (the elements it moves are
+/// counted). The deficit's largest slope across the wake, ≈ π C_d / r̄ ≈ 0.7 per unit of ȳ,
+/// turns an f32 position error of ~1e-6 in ȳ into ~1e-6 of V_x: the same bounds.
+#[test]
+fn bem_gpu_matches_cpu_with_tower_shadow_downwind() {
+    let scenario = load(&["model.aero.tower_shadow=true".to_string()]);
+    let downwind = |mut rotor: Rotor| {
+        rotor.apex.x = -rotor.apex.x;
+        rotor.precone = -rotor.precone;
+        rotor.shaft_tilt = -rotor.shaft_tilt;
+        rotor
+    };
+    let rotor = downwind(scenario.rotor.clone());
+    let baseline = downwind(load(&[]).rotor);
+    assert_parity_on(
+        "bem_tower_downwind",
+        &rotor,
+        scenario.environment.air_density,
+        Some(&baseline),
+        OPTION_REALISATIONS,
+        BOUND,
+    );
+}
+
+/// The OC3 scenario with `overrides`.
+fn load(overrides: &[String]) -> fowt::scenario::Scenario {
+    fowt::scenario::load(Path::new("scenarios/oc3_hywind.toml"), overrides)
+        .expect("OC3 scenario loads")
+}
+
 /// Issue 4's criterion: 1e-4 of Σ|contributions| on the totals.
 const BOUND: f64 = 1e-4;
 
 /// GPU vs CPU at `realisations` random states of the OC3 scenario with `overrides`, the totals
-/// within `bound` of Σ|contributions|; every realisation's elements are compared too.
+/// within `bound` of Σ|contributions|; every realisation's elements are compared too. With
+/// overrides, the OC3 rotor without them is the baseline of [`assert_parity_on`].
 fn assert_parity(name: &str, overrides: &[&str], realisations: usize, bound: f64) {
+    let overrides: Vec<String> = overrides.iter().map(|o| o.to_string()).collect();
+    let scenario = load(&overrides);
+    let baseline = (!overrides.is_empty()).then(|| load(&[]).rotor);
+    assert_parity_on(
+        name,
+        &scenario.rotor,
+        scenario.environment.air_density,
+        baseline.as_ref(),
+        realisations,
+        bound,
+    );
+}
+
+/// [`assert_parity`] for `rotor`. With a `baseline` (the rotor without the option under test)
+/// the elements whose CPU inflow angle the option moves by more than 1e-6 rad are counted,
+/// and there must be some: the random states exercise the option.
+fn assert_parity_on(
+    name: &str,
+    rotor: &Rotor,
+    air_density: f64,
+    baseline: Option<&Rotor>,
+    realisations: usize,
+    bound: f64,
+) {
     let _runtime_dir = RuntimeDir::set(name);
     let Some(ctx) = context() else { return };
-    let overrides: Vec<String> = overrides.iter().map(|o| o.to_string()).collect();
-    let scenario = fowt::scenario::load(Path::new("scenarios/oc3_hywind.toml"), &overrides)
-        .expect("OC3 scenario loads");
-    let rotor = &scenario.rotor;
-    let air_density = scenario.environment.air_density;
     let seed = seed();
     println!("seed: {seed} (FOWT_PARITY_SEED={seed} repeats this run)");
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
@@ -259,6 +329,8 @@ fn assert_parity(name: &str, overrides: &[&str], realisations: usize, bound: f64
 
     let names = ["thrust", "torque", "force", "moment"];
     let mut cpu = RotorLoads::new(rotor);
+    let mut without = baseline.map(RotorLoads::new);
+    let mut moved = 0usize;
     let mut scaled = names.map(|q| Worst::new(format!("{q}, of Σ|contributions| (realisation)")));
     let mut plain = names.map(|q| Worst::new(format!("{q}, relative (realisation)")));
     let mut phi_err = Worst::new("φ, rad (realisation, element)");
@@ -274,6 +346,11 @@ fn assert_parity(name: &str, overrides: &[&str], realisations: usize, bound: f64
         };
         cpu.forget_warm_start();
         rotor_loads(rotor, air_density, &s.inflow, &motion, &s.rotor, &mut cpu);
+        if let (Some(base), Some(out)) = (baseline, without.as_mut()) {
+            rotor_loads(base, air_density, &s.inflow, &motion, &s.rotor, out);
+            let pairs = zip("option vs baseline elements", &cpu.elements, &out.elements);
+            moved += pairs.filter(|(a, b)| (a.phi - b.phi).abs() > 1e-6).count();
+        }
         let g = &gpu.rotors[i];
         assert_eq!(g.not_converged, 0, "realisation {i}: {g:?}");
         assert!(
@@ -358,6 +435,10 @@ fn assert_parity(name: &str, overrides: &[&str], realisations: usize, bound: f64
          |Δφ| > 1e-4 rad (f32 φ tolerance {:e} rad); {coefficient_err}",
         f32_phi_tolerance(rotor)
     );
+    if baseline.is_some() {
+        println!("{name}: the option moves φ of {moved} elements by > 1e-6 rad");
+        assert!(moved > 0, "the random states do not exercise the option");
+    }
     assert_eq!(other_roots, 0, "elements on another root of R(φ)");
     for q in 0..4 {
         scaled[q].assert_within(bound);

@@ -23,15 +23,17 @@ use crate::gpu::buffers::{
 use crate::gpu::constants::{
     BEM_BINDING, BEM_PHI_BINDING, ELEMENT_OUT_BINDING, ELEMENTS_BINDING, INPUT_BINDING, IO_GROUP,
     KERNEL_WORKGROUP_SIZE, MODEL_GROUP, OUTPUT_BINDING, POLAR_BINS_BINDING, POLAR_ROWS_BINDING,
-    POLARS_BINDING,
+    POLARS_BINDING, TOWER_STATIONS_BINDING,
 };
 use crate::gpu::context::{GpuContext, GpuError};
 use crate::gpu::layout::{
     BEM_AXIAL_DRAG, BEM_HUB_LOSS, BEM_SKEWED_WAKE, BEM_SWIRL, BEM_TANGENTIAL_DRAG, BEM_TIP_LOSS,
-    BemInput, BemOutput, BemParams, BladeElementGpu, ElementOutput, PolarGpu, PolarRow,
+    BEM_TOWER_POTENTIAL, BEM_TOWER_SHADOW, BemInput, BemOutput, BemParams, BladeElementGpu,
+    ElementOutput, PolarGpu, PolarRow,
 };
 use crate::model::airfoil::Polar;
 use crate::model::bem::{BRENT_ITERATIONS, MIN_VELOCITY, Rotor};
+use crate::model::tower_influence::Tower;
 use std::f64::consts::PI;
 use thiserror::Error;
 
@@ -185,9 +187,30 @@ fn polar_tables(polars: &[Polar]) -> Result<PolarTables, BemError> {
     Ok(PolarTables { heads, rows, bins })
 }
 
+/// The tower's stations for `shaders/bem.wgsl` (`tower_section`): one row per station,
+/// (height above the PRP on the body z axis, diameter, drag coefficient, unused), f32. A
+/// tower without stations gets one zero row (a binding may not be empty), which the kernel
+/// reads as no tower, as the CPU's [`Tower::section`] does for fewer than two stations.
+pub fn tower_stations(tower: &Tower) -> Vec<[f32; 4]> {
+    let mut rows: Vec<[f32; 4]> = (0..tower.elevation.len())
+        .map(|i| {
+            [
+                tower.elevation[i] as f32,
+                tower.diameter[i] as f32,
+                tower.drag[i] as f32,
+                0.0,
+            ]
+        })
+        .collect();
+    if rows.is_empty() {
+        rows.push([0.0; 4]);
+    }
+    rows
+}
+
 /// A rotor's model data on the device, in the model group: `shaders/bem.wgsl`'s settings
-/// ([`BEM_BINDING`], uploaded per dispatch) and blade elements, `shaders/airfoil.wgsl`'s polar
-/// tables. Shared by the BEM kernel and the simulation kernel.
+/// ([`BEM_BINDING`], uploaded per dispatch), blade elements and tower stations,
+/// `shaders/airfoil.wgsl`'s polar tables. Shared by the BEM kernel and the simulation kernel.
 #[derive(Debug)]
 pub struct RotorData {
     /// The rotor and solver settings (`realisations` and `element_outputs` left 0).
@@ -196,6 +219,7 @@ pub struct RotorData {
     polars: wgpu::Buffer,
     rows: wgpu::Buffer,
     bins: wgpu::Buffer,
+    tower: wgpu::Buffer,
 }
 
 impl RotorData {
@@ -206,6 +230,13 @@ impl RotorData {
         }
         if rotor.elements.iter().any(|e| e.polar >= rotor.polars.len()) {
             return Err(BemError::InvalidRotor("an element names a missing polar"));
+        }
+        let tower = &rotor.tower;
+        let n = tower.elevation.len();
+        if tower.diameter.len() != n || tower.drag.len() != n {
+            return Err(BemError::InvalidRotor(
+                "tower stations need one diameter and drag coefficient each",
+            ));
         }
         let tables = polar_tables(&rotor.polars)?;
         let flag = |on: bool, bit: u32| if on { bit } else { 0 };
@@ -218,7 +249,9 @@ impl RotorData {
                 | flag(rotor.tangential_induction, BEM_SWIRL)
                 | flag(rotor.drag_in_axial_induction, BEM_AXIAL_DRAG)
                 | flag(rotor.drag_in_tangential_induction, BEM_TANGENTIAL_DRAG)
-                | flag(rotor.skewed_wake, BEM_SKEWED_WAKE),
+                | flag(rotor.skewed_wake, BEM_SKEWED_WAKE)
+                | flag(tower.models.potential, BEM_TOWER_POTENTIAL)
+                | flag(tower.models.shadow, BEM_TOWER_SHADOW),
             hub_radius: rotor.hub_radius as f32,
             tip_radius: rotor.tip_radius as f32,
             precone: rotor.precone as f32,
@@ -242,17 +275,19 @@ impl RotorData {
             polars: storage(device, "polars", &tables.heads),
             rows: storage(device, "polar rows", &tables.rows),
             bins: storage(device, "polar bins", &tables.bins),
+            tower: storage(device, "tower stations", &tower_stations(tower)),
         })
     }
 
     /// The model-group entries, with `params` (a uniform [`BemParams`]) at [`BEM_BINDING`].
-    pub fn entries<'a>(&'a self, params: &'a wgpu::Buffer) -> [wgpu::BindGroupEntry<'a>; 5] {
+    pub fn entries<'a>(&'a self, params: &'a wgpu::Buffer) -> [wgpu::BindGroupEntry<'a>; 6] {
         [
             entry(BEM_BINDING, params),
             entry(ELEMENTS_BINDING, &self.elements),
             entry(POLARS_BINDING, &self.polars),
             entry(POLAR_ROWS_BINDING, &self.rows),
             entry(POLAR_BINS_BINDING, &self.bins),
+            entry(TOWER_STATIONS_BINDING, &self.tower),
         ]
     }
 }

@@ -19,9 +19,9 @@
 use crate::channels::{FIXED_CHANNELS, Fixed, TOWER_CHANNELS};
 use crate::gpu::layout::{
     BEM_AXIAL_DRAG, BEM_HUB_LOSS, BEM_SKEWED_WAKE, BEM_SWIRL, BEM_TANGENTIAL_DRAG, BEM_TIP_LOSS,
-    CONTROLLER_CONSTANT_POWER, CONTROLLER_CONSTANT_TORQUE, LINE_INVALID_GEOMETRY,
-    LINE_NOT_CONVERGED, LINE_OK, SIM_CAUSE_HEAVE, SIM_CAUSE_MOORING, SIM_CAUSE_NONE,
-    SIM_CAUSE_NOT_FINITE, SIM_CAUSE_PITCH, SIM_CAUSE_ROLL, SIM_CAUSE_ROTOR_SPEED,
+    BEM_TOWER_POTENTIAL, BEM_TOWER_SHADOW, CONTROLLER_CONSTANT_POWER, CONTROLLER_CONSTANT_TORQUE,
+    LINE_INVALID_GEOMETRY, LINE_NOT_CONVERGED, LINE_OK, SIM_CAUSE_HEAVE, SIM_CAUSE_MOORING,
+    SIM_CAUSE_NONE, SIM_CAUSE_NOT_FINITE, SIM_CAUSE_PITCH, SIM_CAUSE_ROLL, SIM_CAUSE_ROTOR_SPEED,
     SIM_CAUSE_SINGULAR, SIM_DIVERGED, SIM_DONE, SIM_NOT_KEPT, SIM_PHASE_K1, SIM_PHASE_SAMPLE,
     SIM_RUNNING,
 };
@@ -30,6 +30,7 @@ use crate::model::bem::{
 };
 use crate::model::coupled::{STATE_LEN, SYSTEM_DOFS};
 use crate::model::skew::PITT_PETERS;
+use crate::model::tower_influence::{FAR_CLEARANCE, MAX_SHADOW_DEFICIT, NEAR_CLEARANCE};
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI, TAU};
 
 /// The bind group of the model: read-only, shared by all realisations.
@@ -67,6 +68,9 @@ pub const CONTROLLER_BINDING: u32 = 11;
 pub const SIM_BINDING: u32 = 12;
 /// [`MODEL_GROUP`]: `fatigue_channels`, the columns of the fatigue channels.
 pub const FATIGUE_CHANNELS_BINDING: u32 = 13;
+/// [`MODEL_GROUP`]: `tower_stations`, the tower the blades pass (`src/gpu/bem.rs`
+/// `tower_stations`).
+pub const TOWER_STATIONS_BINDING: u32 = 14;
 
 /// [`IO_GROUP`]: a standalone kernel's inputs, one per invocation.
 pub const INPUT_BINDING: u32 = 0;
@@ -225,6 +229,8 @@ pub fn table() -> Vec<Constant> {
         BEM_AXIAL_DRAG,
         BEM_TANGENTIAL_DRAG,
         BEM_SKEWED_WAKE,
+        BEM_TOWER_POTENTIAL,
+        BEM_TOWER_SHADOW,
         SIM_RUNNING,
         SIM_DONE,
         SIM_DIVERGED,
@@ -259,6 +265,7 @@ pub fn table() -> Vec<Constant> {
         CONTROLLER_BINDING,
         SIM_BINDING,
         FATIGUE_CHANNELS_BINDING,
+        TOWER_STATIONS_BINDING,
         INPUT_BINDING,
         OUTPUT_BINDING,
         ELEMENT_OUT_BINDING,
@@ -287,6 +294,10 @@ pub fn table() -> Vec<Constant> {
         TANGENTIAL_INDUCTION_RANGE,
         // Skewed wake (src/model/skew.rs).
         PITT_PETERS,
+        // Tower influence (src/model/tower_influence.rs).
+        FAR_CLEARANCE,
+        NEAR_CLEARANCE,
+        MAX_SHADOW_DEFICIT,
         // π, precision and units, f32.
         PI,
         TWO_PI,

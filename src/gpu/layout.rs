@@ -342,7 +342,8 @@ pub struct BemParams {
     /// The first `element_outputs` realisations also write their per-element solutions.
     pub element_outputs: u32,
     /// [`BEM_TIP_LOSS`] | [`BEM_HUB_LOSS`] | [`BEM_SWIRL`] | [`BEM_AXIAL_DRAG`] |
-    /// [`BEM_TANGENTIAL_DRAG`] | [`BEM_SKEWED_WAKE`].
+    /// [`BEM_TANGENTIAL_DRAG`] | [`BEM_SKEWED_WAKE`] | [`BEM_TOWER_POTENTIAL`] |
+    /// [`BEM_TOWER_SHADOW`].
     pub flags: u32,
     /// Padding.
     pub _pad0: u32,
@@ -380,6 +381,10 @@ pub const BEM_AXIAL_DRAG: u32 = 8;
 pub const BEM_TANGENTIAL_DRAG: u32 = 16;
 /// [`BemParams::flags`]: Pitt–Peters skewed-wake correction.
 pub const BEM_SKEWED_WAKE: u32 = 32;
+/// [`BemParams::flags`]: potential flow around the tower.
+pub const BEM_TOWER_POTENTIAL: u32 = 64;
+/// [`BemParams::flags`]: Powles' tower shadow.
+pub const BEM_TOWER_SHADOW: u32 = 128;
 
 /// One blade element, f32 ([`BladeElement`](crate::model::bem::BladeElement)).
 #[repr(C)]

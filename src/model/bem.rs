@@ -67,6 +67,16 @@
 //! convergence; `solve_element_from` says why); the residual reported is the solve's. Where the correction leaves a
 //! unchanged (χ₀ = 0, a = 0) the element's solution is bit-identical to the uncorrected one.
 //!
+//! # Tower influence
+//! With [`Rotor::tower`]'s models on, each element's undisturbed wind is disturbed by the
+//! tower at the element's position before the element's velocity is subtracted: potential
+//! flow around the tower (AeroDyn 15 `TwrPotent = 1`) and Powles' downwind shadow
+//! (`TwrShadow = 1`), with the tower's diameter and drag coefficient at the element's height
+//! and the relative wind at the tower including the platform's motion
+//! ([`Tower::disturbed_wind`], equations and sources in [`crate::model::tower_influence`]).
+//! Elements off the tower's height range (the upper half of the rotor) or beyond its reach
+//! keep their wind bit for bit.
+//!
 //! # Geometry (platform body frame)
 //! Rotor axis x_s = (cos τ, 0, −sin τ) for shaft tilt τ (upwind end raised), in-plane "up"
 //! z_s = (sin τ, 0, cos τ); the rotor turns about +x_s (clockwise seen from upwind). Blade
@@ -119,6 +129,7 @@ use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 use crate::model::airfoil::{Coefficients, Polar, PolarIndex};
 use crate::model::frame::{Motion, Pose, Vec3, Wrench};
 use crate::model::skew;
+use crate::model::tower_influence::Tower;
 use crate::model::wind::Inflow;
 
 /// One blade element (AeroDyn v14 node: the element's centre).
@@ -168,6 +179,8 @@ pub struct Rotor {
     /// Pitt–Peters skewed-wake correction of the axial induction (AeroDyn 15 `SkewMod = 2`;
     /// [`crate::model::skew`], module docs "Skewed wake").
     pub skewed_wake: bool,
+    /// The tower and its influence on the elements' inflow (module docs, "Tower influence").
+    pub tower: Tower,
 }
 
 /// Brent iterations per element at most (a converged element idles). Bisection alone
@@ -809,6 +822,7 @@ pub fn rotor_loads(
         for (i, element) in rotor.elements.iter().enumerate() {
             let p = rotor.apex + axes.span * element.r;
             let wind = Vec3::new(inflow.speed_at(motion.pose.point(&p).z), 0.0, 0.0);
+            let wind = rotor.tower.disturbed_wind(p, wind, motion);
             let v_rel = to_body * (wind - motion.point_velocity(&p)) - spin * element.r;
             let vx = v_rel.dot(&axes.normal);
             let vy = -v_rel.dot(&axes.tangential);

@@ -37,8 +37,23 @@
 //! An element whose projection falls off the tower (above its top) is the caller's to leave
 //! undisturbed (AeroDyn then uses the nearest tower node and applies the influence within one
 //! tower radius of it).
+//!
+//! # In the rotor ([`Tower::disturbed_wind`])
+//! The tower stands on the platform's centreline: its axis is the body z axis through the
+//! PRP, rigid with the platform (fowt's rotor aerodynamics see the rigid-body motion only), with
+//! AeroDyn's tower nodes (`TwrElev`, `TwrDiam`, `TwrCd`) as stations up that axis and the
+//! diameter and drag coefficient linear between them (as AeroDyn's line-2 elements). A blade
+//! element at body position p is compared with the tower point at its own height, (0, 0, p_z):
+//! the offset is p's horizontal part and D, C_d are the tower's there; an element above the
+//! tower's top (the upper half of the rotor) or below its base is left undisturbed. The
+//! relative wind at the tower is the element's undisturbed free-stream wind minus the tower
+//! point's velocity from platform motion: the free stream is taken at the element rather
+//! than resampled at the tower point, at the same height and a few metres away (the
+//! disturbance decays as (R_t/r)², so what matters lies within a few diameters of the tower).
+//! The disturbance is added to the element's wind before its velocity is subtracted, as
+//! AeroDyn's `DisturbedInflow`.
 
-use crate::model::frame::Vec3;
+use crate::model::frame::{Motion, Vec3};
 
 /// Which tower-influence models are on.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -47,6 +62,64 @@ pub struct TowerInfluenceModels {
     pub potential: bool,
     /// Powles' downwind shadow (AeroDyn `TwrShadow = 1`).
     pub shadow: bool,
+}
+
+impl TowerInfluenceModels {
+    /// Whether any model is on.
+    pub fn any(&self) -> bool {
+        self.potential || self.shadow
+    }
+}
+
+/// The tower as the rotor's blade elements see it (module docs, "In the rotor").
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Tower {
+    /// Which influence models are on; none leaves every element's wind as it is.
+    pub models: TowerInfluenceModels,
+    /// Station heights on the tower axis above the PRP (body z), strictly rising, m.
+    pub elevation: Vec<f64>,
+    /// Outer diameter at each station, m.
+    pub diameter: Vec<f64>,
+    /// Drag coefficient at each station (the Powles shadow's C_d).
+    pub drag: Vec<f64>,
+}
+
+impl Tower {
+    /// The diameter (m) and drag coefficient at body height `z`, linear between the stations,
+    /// or `None` below the first station or above the last.
+    pub fn section(&self, z: f64) -> Option<(f64, f64)> {
+        let n = self.elevation.len();
+        if n < 2 || !(self.elevation[0]..=self.elevation[n - 1]).contains(&z) {
+            return None;
+        }
+        let i = self.elevation.partition_point(|&e| e <= z).clamp(1, n - 1);
+        let (z0, z1) = (self.elevation[i - 1], self.elevation[i]);
+        let w = (z - z0) / (z1 - z0);
+        let lerp = |v: &[f64]| v[i - 1] + w * (v[i] - v[i - 1]);
+        Some((lerp(&self.diameter), lerp(&self.drag)))
+    }
+
+    /// The undisturbed free-stream `wind` (inertial axes, m/s) at the blade element at body
+    /// position `point` of the platform in `motion`, disturbed by the tower (module docs, "In
+    /// the rotor"). Returns `wind` itself, bit for bit, where no model is on, off the tower's
+    /// height range and beyond [`FAR_CLEARANCE`] diameters, before any other work.
+    pub fn disturbed_wind(&self, point: Vec3, wind: Vec3, motion: &Motion) -> Vec3 {
+        if !self.models.any() {
+            return wind;
+        }
+        let Some((diameter, drag)) = self.section(point.z) else {
+            return wind;
+        };
+        let offset = Vec3::new(point.x, point.y, 0.0);
+        if offset.norm_squared() > ((FAR_CLEARANCE + 0.5) * diameter).powi(2) {
+            return wind;
+        }
+        let rot = &motion.pose.rotation;
+        let tower_point = Vec3::new(0.0, 0.0, point.z);
+        let relative = rot.transpose() * (wind - motion.point_velocity(&tower_point));
+        let added = added_velocity(self.models, offset, Vec3::z(), diameter, drag, relative);
+        wind + rot * added
+    }
 }
 
 /// Beyond this clearance from the tower surface, in tower diameters, no influence

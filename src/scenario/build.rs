@@ -175,6 +175,7 @@ pub fn build(
     rotor.drag_in_axial_induction = f.model.aero.drag_in_axial_induction;
     rotor.drag_in_tangential_induction = f.model.aero.drag_in_tangential_induction;
     rotor.skewed_wake = f.model.aero.skewed_wake;
+    rotor.tower = data::tower(&c, &f.turbine.masses, &f.model.aero, &turbine_file)?;
     let (structure, topside, drivetrain) =
         mass::structure(&c, &f.turbine, &f.platform.mass, &rotor, &turbine_file)?;
     let tower = structure::flexible_tower(

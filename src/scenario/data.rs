@@ -14,6 +14,7 @@ use crate::model::controller::{ControllerParams, Region3};
 use crate::model::frame::Vec3;
 use crate::model::morison::{AdditionalLoads, MorisonCoefficients};
 use crate::model::spar::Spar;
+use crate::model::tower_influence::{Tower, TowerInfluenceModels};
 use std::path::Path;
 
 /// The largest strain the loader accepts for a mooring line that must stretch to reach its
@@ -127,6 +128,45 @@ pub(super) fn rotor(
         drag_in_axial_induction: false,
         drag_in_tangential_induction: false,
         skewed_wake: false,
+        tower: Tower::default(),
+    })
+}
+
+/// The tower the blade elements pass (`Rotor::tower`): the stations and diameters of the
+/// turbine file's tower table, `[model.aero]`'s tower models and drag coefficient.
+pub(super) fn tower(
+    c: &Checker,
+    masses: &TurbineMassesFile,
+    aero: &AeroFile,
+    turbine_file: &Path,
+) -> Result<Tower, ScenarioError> {
+    let path = turbine_file
+        .parent()
+        .unwrap_or(Path::new("."))
+        .join(&masses.tower_table);
+    let table = tables::read_tower_table(&path)?;
+    let drag = c.non_negative(
+        "model.aero.tower_drag_coefficient",
+        aero.tower_drag_coefficient,
+    )?;
+    let models = TowerInfluenceModels {
+        potential: aero.tower_potential,
+        shadow: aero.tower_shadow,
+    };
+    if models.any()
+        && let Some(i) = table.diameter.iter().position(|&d| d.is_nan() || d <= 0.0)
+    {
+        return Err(ScenarioError::field(
+            &path,
+            "column diameter_m",
+            format!("row {}: must be > 0 for the tower influence", i + 1),
+        ));
+    }
+    Ok(Tower {
+        models,
+        drag: vec![drag; table.elevation.len()],
+        elevation: table.elevation,
+        diameter: table.diameter,
     })
 }
 

@@ -241,7 +241,7 @@ pub struct DofsFile {
 /// `5MW_OC3Spar_DLL_WTurb_WavesIrr/NRELOffshrBsline5MW_OC3Hywind_AeroDyn15.dat`:
 /// `AIDrag = TIDrag = False`). Tip and hub loss and swirl are the turbine file's
 /// `[rotor]` `tip_loss`, `hub_loss`, `tangential_induction`.
-#[derive(Debug, Clone, Default, Deserialize)]
+#[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AeroFile {
     /// Drag in the axial induction (AeroDyn 15 `AIDrag`).
@@ -254,6 +254,43 @@ pub struct AeroFile {
     /// the OC3 deck's choice). Off by default for now, so that the verified numbers stay.
     #[serde(default)]
     pub skewed_wake: bool,
+    /// Potential flow around the tower in the blade elements' inflow (AeroDyn 15
+    /// `TwrPotent = 1`; [`crate::model::tower_influence`]). The OC3 deck has `TwrPotent = 1`
+    /// (OpenFAST r-test @ 779b704303e1c840a4e441bf83cd0758675148a2,
+    /// `glue-codes/openfast/5MW_OC3Spar_DLL_WTurb_WavesIrr/NRELOffshrBsline5MW_OC3Hywind_AeroDyn15.dat`:
+    /// "1 TwrPotent ... {0=none, 1=baseline potential flow, 2=potential flow with Bak
+    /// correction}"); off by default for now, so that the verified numbers stay.
+    #[serde(default)]
+    pub tower_potential: bool,
+    /// Powles' downwind tower shadow in the blade elements' inflow (AeroDyn 15
+    /// `TwrShadow = 1`). The same OC3 deck has `TwrShadow = 0` ("0 TwrShadow ... {0=none,
+    /// 1=Powles model, 2=Eames model}"); for its upwind rotor the shadow changes nothing.
+    #[serde(default)]
+    pub tower_shadow: bool,
+    /// The tower's drag coefficient in the Powles shadow, at every station (AeroDyn 15's
+    /// `TwrCd` per tower node: 1.0 at all eleven in the same OC3 deck).
+    #[serde(default = "AeroFile::default_tower_drag_coefficient")]
+    pub tower_drag_coefficient: f64,
+}
+
+impl AeroFile {
+    /// AeroDyn 15's OC3 `TwrCd`.
+    fn default_tower_drag_coefficient() -> f64 {
+        1.0
+    }
+}
+
+impl Default for AeroFile {
+    fn default() -> Self {
+        Self {
+            drag_in_axial_induction: false,
+            drag_in_tangential_induction: false,
+            skewed_wake: false,
+            tower_potential: false,
+            tower_shadow: false,
+            tower_drag_coefficient: Self::default_tower_drag_coefficient(),
+        }
+    }
 }
 
 /// `[environment]`.
