@@ -89,38 +89,56 @@ fn loads(rotor: &Rotor, azimuth: f64, motion: &Motion) -> RotorLoads {
 }
 
 fn at_rest() -> Motion {
-    Motion::at_rest(Pose::identity())
+    moving(0.0, 0.0)
 }
 
-/// Blade 1 at azimuth 180° against the expected disturbed axial wind `axial(x̄)` (m/s, with
-/// x̄ the element's distance from the tower axis along the wind over the tower radius there,
-/// the radius from the scenario's tower stations, `the_scenario_holds_the_oc3_tower`):
-/// the element's position, normal and tangential inflow written out from the geometry.
+/// The platform in its undisplaced pose moving downwind at `surge_velocity` (m/s) and
+/// turning at `yaw_rate` (rad/s).
+fn moving(surge_velocity: f64, yaw_rate: f64) -> Motion {
+    Motion {
+        pose: Pose::identity(),
+        velocity: Vec3::new(surge_velocity, 0.0, 0.0),
+        angular_velocity: Vec3::new(0.0, 0.0, yaw_rate),
+    }
+}
+
+/// Blade 1 at azimuth 180°, the platform [`moving`], against the expected disturbance
+/// `fraction(x̄)` = u/W − 1 of the wind W relative to the tower, with x̄ the element's
+/// distance from the tower axis along the wind over the tower radius there (the radius from
+/// the scenario's tower stations, `the_scenario_holds_the_oc3_tower`): the element's
+/// position, normal and tangential inflow written out from the geometry.
 ///
 /// At ψ = 180° blade 1 points down the rotor plane tilted by τ and coned by β: the element at
-/// r lies at x = x_apex − r sin(τ + β), z = z_apex − r cos(τ + β), in the tower's plane
-/// y = 0 (ȳ = 0, so the potential flow has no cross-stream part), its coned-plane normal has
-/// x component cos(τ + β) and its direction of rotation is +y, so (at rest) V_x =
-/// u cos(τ + β) and V_y = Ω r cos β. Each element of `rotor_loads` must then be the element
-/// solved on its own ([`solve_element`]) at that inflow: φ within [`PHI_AGREEMENT`], the
-/// loads within [`LOAD_AGREEMENT`] relative; and its axial velocity recovered from the
-/// solution, V_x = W sin φ / (1 − a), must show the expected deficit relative to the
-/// undisturbed V_x within [`DEFICIT_AGREEMENT`] of the deficit. Returns the (r, z, x̄,
-/// deficit) rows.
+/// r lies at x_p = x_apex − r sin(τ + β), z = z_apex − r cos(τ + β), in the tower's plane
+/// y = 0, its coned-plane normal has x component cos(τ + β) and its direction of rotation is
+/// +y. The tower point at the element's height, (0, 0, z), moves at the surge velocity v
+/// alone (the yaw rate turns it about itself), so the relative wind there is W = U − v along
+/// x (ȳ = 0: the potential flow has no cross-stream part) and the disturbed wind U + W (u/W − 1);
+/// the element moves at (v, ω_z x_p, 0) besides its rotation, so V_x = W (1 + fraction)
+/// cos(τ + β) and V_y = Ω r cos β + ω_z x_p. Taking the element's own velocity for the
+/// tower's would turn x̂ by ω_z x_p / W and add a cross-stream part. Each element of
+/// `rotor_loads` must then be the element solved on its own ([`solve_element`]) at that
+/// inflow: φ within [`PHI_AGREEMENT`], the loads within [`LOAD_AGREEMENT`] relative; and its
+/// axial velocity recovered from the solution, V_x = W sin φ / (1 − a), must show the expected
+/// deficit relative to the undisturbed V_x within [`DEFICIT_AGREEMENT`] of the deficit.
+/// Returns the (r, z, x̄, u/W − 1) rows.
 fn assert_deficits_at_the_tower(
     rotor: &Rotor,
-    axial: impl Fn(f64) -> f64,
+    (surge_velocity, yaw_rate): (f64, f64),
+    fraction: impl Fn(f64) -> f64,
     label: &str,
 ) -> Vec<[f64; 4]> {
-    let on = loads(rotor, PI, &at_rest());
+    let motion = moving(surge_velocity, yaw_rate);
+    let on = loads(rotor, PI, &motion);
     let off = loads(
         &Rotor {
             tower: Default::default(),
             ..rotor.clone()
         },
         PI,
-        &at_rest(),
+        &motion,
     );
+    let relative_wind = WIND - surge_velocity;
     let angle = rotor.shaft_tilt + rotor.precone;
     let omega = RPM * PI / 30.0;
     let n = rotor.elements.len();
@@ -137,8 +155,8 @@ fn assert_deficits_at_the_tower(
         let (diameter, _) = rotor.tower.section(z).expect("beside the tower");
         let xbar = x / (0.5 * diameter);
         let (vx, vy) = (
-            axial(xbar) * angle.cos(),
-            omega * element.r * rotor.precone.cos(),
+            relative_wind * (1.0 + fraction(xbar)) * angle.cos(),
+            omega * element.r * rotor.precone.cos() + yaw_rate * x,
         );
         let alone = solve_element(rotor, element, 0.0, vx, vy, RHO);
         phi.compare(sol.phi, alone.phi, 1.0, i);
@@ -147,7 +165,7 @@ fn assert_deficits_at_the_tower(
         load.compare(sol.tangential_force, alone.tangential_force, scale, i);
         let recovered =
             |s: &fowt::model::bem::ElementSolution| s.relative_speed * s.phi.sin() / (1.0 - s.a);
-        let want = axial(xbar) / WIND - 1.0;
+        let want = fraction(xbar);
         let got = recovered(sol) / recovered(undisturbed) - 1.0;
         deficit.compare(got, want, want.abs(), i);
         rows.push([element.r, z, xbar, want]);
@@ -180,11 +198,9 @@ const DEFICIT_AGREEMENT: f64 = 1e-6;
 
 #[test]
 fn potential_flow_deficit_as_a_blade_passes_the_tower() {
-    let rows = assert_deficits_at_the_tower(
-        &rotor(POTENTIAL),
-        |xbar| WIND * (1.0 - 1.0 / (xbar * xbar)),
-        "potential flow",
-    );
+    let potential = |xbar: f64| -1.0 / (xbar * xbar);
+    let rows =
+        assert_deficits_at_the_tower(&rotor(POTENTIAL), (0.0, 0.0), potential, "potential flow");
     // Every element of the blade pointing down lies beside the tower (z from 87.2 m down to
     // 27.5 m, within the tower's 10–87.6 m) and upwind of it (x̄ < 0).
     assert_eq!(rows.len(), 17);
@@ -192,6 +208,18 @@ fn potential_flow_deficit_as_a_blade_passes_the_tower() {
     let deficits = || rows.iter().map(|r| r[3]);
     // A sanity range for the OC3 geometry: at the root x̄ ≈ −2.8 (13 %), at the tip ≈ −4.6 (5 %).
     assert!(smallest("deficit", deficits()) < -0.1 && largest("deficit", deficits()) > -0.06);
+    // The platform surging downwind at 1.5 m/s and yawing at 0.03 rad/s (the order of the
+    // OC3 spar's motions in the model paper's cases): the deficit is a fraction of the wind
+    // relative to the tower, 9.9 m/s, not of the 11.4 m/s free stream, and the tower's
+    // velocity, not the element's, sets its direction (taking the element's puts φ 2e-3 rad
+    // off, tried).
+    let moving = assert_deficits_at_the_tower(
+        &rotor(POTENTIAL),
+        (1.5, 0.03),
+        potential,
+        "potential flow, moving platform",
+    );
+    assert_eq!(moving.len(), 17);
 }
 
 #[test]
@@ -202,7 +230,8 @@ fn powles_shadow_deficit_behind_the_tower_of_a_downwind_rotor() {
     assert_eq!(drag, 1.0);
     let rows = assert_deficits_at_the_tower(
         &downwind_rotor(SHADOW),
-        |xbar| WIND * (1.0 + (-drag / xbar.sqrt()).max(-0.5)),
+        (0.0, 0.0),
+        |xbar| (-drag / xbar.sqrt()).max(-0.5),
         "Powles shadow (downwind rotor)",
     );
     assert!(smallest("x̄", rows.iter().map(|r| r[2])) > 1.0);

@@ -39,8 +39,8 @@
 //! tower radius of it).
 //!
 //! # In the rotor ([`Tower::disturbed_wind`])
-//! The tower stands on the platform's centreline: its axis is the body z axis through the
-//! PRP, rigid with the platform (fowt's rotor aerodynamics see the rigid-body motion only), with
+//! The tower stands on the platform's centreline: its axis is the z axis through the origin
+//! of the frame the rotor's loads are computed in, with
 //! AeroDyn's tower nodes (`TwrElev`, `TwrDiam`, `TwrCd`) as stations up that axis and the
 //! diameter and drag coefficient linear between them (as AeroDyn's line-2 elements). A blade
 //! element at body position p is compared with the tower point at its own height, (0, 0, p_z):
@@ -52,6 +52,14 @@
 //! disturbance decays as (R_t/r)², so what matters lies within a few diameters of the tower).
 //! The disturbance is added to the element's wind before its velocity is subtracted, as
 //! AeroDyn's `DisturbedInflow`.
+//!
+//! That frame is the platform's for a rigid tower. With the flexible tower
+//! (`[model.dofs]`, [`crate::model::structure::tower`]) it is the nacelle frame, the rigid
+//! frame of the deflected tower top, so the tower is taken as the straight line along the top's
+//! deflected axis: the bending of the tower below its top is neglected. For a top deflection
+//! δ and a tower bent as φ(x) ≈ x² that misplaces the tower at height fraction x by
+//! ≈ δ (1 − x)², ≈ 0.6 δ where the blade tips pass (x ≈ 0.23), against blade–tower distances
+//! of 5–13 m there: ≈ 0.3 m at a rated δ ≈ 0.5 m, a few per cent of a 5 % deficit.
 
 use crate::model::frame::{Motion, Vec3};
 
