@@ -8,6 +8,8 @@ use crate::cpu::CpuRunner;
 use crate::ensemble::Runner;
 use crate::gpu::context::{AdapterChoice, GpuContext, GpuError};
 use crate::gpu::simulation::{Decomposition, Simulator};
+use crate::scenario::Scenario;
+use crate::scenario::wind::gpu_refusal;
 use clap::ValueEnum;
 
 /// Which runner simulates the ensemble.
@@ -54,17 +56,20 @@ pub struct Opened {
     pub description: String,
 }
 
-/// Opens the runner of `choice`: `gpu` fails with the adapter's error, `auto` falls back to
-/// the CPU and names the reason.
-pub fn open(choice: &Choice) -> Result<Opened, GpuError> {
+/// Opens the runner of `choice` for `scenario`: `gpu` fails with the adapter's error or the
+/// scenario's reason the GPU cannot run it ([`gpu_refusal`]), `auto` falls back to the CPU
+/// and names the reason.
+pub fn open(choice: &Choice, scenario: &Scenario) -> Result<Opened, GpuError> {
     let threads = rayon::current_num_threads();
     let cpu = |why: String| Opened {
         runner: Box::new(CpuRunner),
         description: format!("{why}running on the CPU with {threads} threads"),
     };
-    match choice.backend {
-        Backend::Cpu => Ok(cpu("backend cpu: ".into())),
-        Backend::Gpu => {
+    match (choice.backend, gpu_refusal(scenario)) {
+        (Backend::Cpu, _) => Ok(cpu("backend cpu: ".into())),
+        (Backend::Gpu, Some(why)) => Err(GpuError::Model(why)),
+        (Backend::Auto, Some(why)) => Ok(cpu(format!("backend auto: {why}; "))),
+        (Backend::Gpu, None) => {
             let ctx = GpuContext::new(choice.adapter)?;
             Ok(gpu(
                 &ctx,
@@ -72,7 +77,7 @@ pub fn open(choice: &Choice) -> Result<Opened, GpuError> {
                 format!("backend gpu: {}", ctx.adapter),
             ))
         }
-        Backend::Auto => match GpuContext::new(AdapterChoice::Hardware) {
+        (Backend::Auto, None) => match GpuContext::new(AdapterChoice::Hardware) {
             Ok(ctx) => {
                 let why = format!(
                     "backend auto: hardware adapter {}; running on the GPU",

@@ -94,6 +94,9 @@ fixed_channels! {
     PtfmTAxt: "m/s^2",
     PtfmTAyt: "m/s^2",
     PtfmTAzt: "m/s^2",
+    Wind1VelX: "m/s",
+    Wind1VelY: "m/s",
+    Wind1VelZ: "m/s",
 }
 
 impl Fixed {

@@ -769,7 +769,7 @@ fn channel_columns_are_the_kernels_slots() {
     };
     assert_eq!(u32_of("MAX_CHANNELS"), MAX_CHANNELS);
     assert_eq!(u32_of("FIXED_CHANNELS"), FIXED_CHANNELS);
-    assert_eq!(FIXED_CHANNELS, 30, "the fixed channels of `fowt run`");
+    assert_eq!(FIXED_CHANNELS, 33, "the fixed channels of `fowt run`");
     for &f in Fixed::ALL {
         assert_eq!(u32_of(&format!("CH_{}", f.name())), f.index(), "{f:?}");
     }

@@ -80,7 +80,7 @@ pub fn run(a: &EnsembleArgs) -> Result<(), Box<dyn std::error::Error>> {
         },
         kernel: a.gpu_kernel,
     };
-    let opened = backend::open(&choice)?;
+    let opened = backend::open(&choice, &s)?;
     eprintln!("{}", opened.description);
     let shard = match &a.shard {
         Some(spec) => Shard::parse(spec)?,

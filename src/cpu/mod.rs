@@ -21,6 +21,7 @@ use crate::model::divergence;
 use crate::model::frame::Vec3;
 use crate::model::rk4;
 use crate::model::structural::{self, Spin};
+use crate::model::wind::{FreeStream, Wind};
 use crate::output::{Record, Status};
 use crate::scenario::Scenario;
 use crate::scenario::study;
@@ -176,7 +177,10 @@ fn push_outputs(
     let shaft_thrust =
         shaft.dot(&(ws.rotor.wrench.force + d.rotor_mass * (gravity - apex_acceleration)));
     let apex_velocity = nacelle.point_velocity(&sys.rotor.apex);
-    let relative_wind = Vec3::new(last.inflow_speed, 0.0, 0.0) - apex_velocity;
+    let relative_wind = match inputs.wind {
+        Wind::Hub(_) => Vec3::new(last.inflow_speed, 0.0, 0.0),
+        Wind::Field(_) => disc_average_wind(sys, inputs, t, x),
+    } - apex_velocity;
     let speed = x[coupled::ROTOR_SPEED];
     let generator_speed = d.gearbox_ratio * speed;
     let rpm = 30.0 / PI;
@@ -263,6 +267,13 @@ fn push_outputs(
         v[velocity[i].index()] = body_velocity[i];
         v[acceleration[i].index()] = body_acceleration[i];
     }
+    let hub_wind = inputs.wind.hub_velocity(t);
+    for (i, c) in [F::Wind1VelX, F::Wind1VelY, F::Wind1VelZ]
+        .into_iter()
+        .enumerate()
+    {
+        v[c.index()] = hub_wind[i];
+    }
     let lines = ws.mooring.lines.len();
     for (i, l) in ws.mooring.lines.iter().enumerate() {
         v[FIXED_CHANNELS + i] = l.fairlead_tension() / 1e3;
@@ -278,4 +289,22 @@ fn push_outputs(
     for (column, value) in record.columns.iter_mut().zip(v) {
         column.push(value);
     }
+}
+
+/// The free stream averaged over every blade element's inertial position at (t, x) (the
+/// rotor on the nacelle, [`coupled::nacelle_motion`]), m/s:
+/// AeroDyn's disc average behind `RtVAvgxh` (the nodes' mean undisturbed inflow).
+fn disc_average_wind(sys: &System, inputs: &Inputs, t: f64, x: &State) -> Vec3 {
+    let rotor = &sys.rotor;
+    let inflow = inputs.wind.inflow_at(t, sys.shear_exponent, rotor.apex.z);
+    let pose = coupled::nacelle_motion(sys, x).pose;
+    let mut sum = Vec3::zeros();
+    for blade in 0..rotor.num_blades {
+        let psi = x[coupled::AZIMUTH] + 2.0 * PI * blade as f64 / rotor.num_blades as f64;
+        let span = rotor.blade_axes(psi).span;
+        for element in &rotor.elements {
+            sum += inflow.velocity_at(&pose.point(&(rotor.apex + span * element.r)));
+        }
+    }
+    sum / (rotor.num_blades * rotor.elements.len()) as f64
 }

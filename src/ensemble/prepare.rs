@@ -10,9 +10,11 @@ use crate::model::controller::ControllerState;
 use crate::model::coupled::State;
 use crate::model::trim;
 use crate::model::waves::Sea;
-use crate::model::wind::WindSeries;
+use crate::model::wind::Wind;
+use crate::model::wind_field::FieldPlan;
 use crate::scenario::Scenario;
 use crate::scenario::study::{self, Sampled};
+use crate::scenario::wind::FieldPlans;
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 
@@ -27,8 +29,8 @@ pub struct Prepared {
     pub scenario: Scenario,
     /// Its waves and current.
     pub sea: Sea,
-    /// Its hub-height wind record.
-    pub wind: WindSeries,
+    /// Its wind: a hub-height record or a full field.
+    pub wind: Wind,
     /// The state at t = 0.
     pub state: State,
     /// The controller's states at t = 0.
@@ -60,7 +62,8 @@ pub fn prepare(base: &Scenario, index: u64) -> Result<Prepared, Box<Unprepared>>
 /// Realisations `indices` of `base`, prepared in parallel, in the order of `indices`. The
 /// trimmed start depends on the mean wind and the current alone (`crate::model::trim`: still
 /// water, steady wind, a seed-independent operating point), so each distinct pair is trimmed
-/// once for the whole batch: every seed of a bin shares its bin's trim.
+/// once for the whole batch: every seed of a bin shares its bin's trim, and its generated
+/// field's plan ([`FieldPlans`]).
 pub fn prepare_batch(base: &Scenario, indices: &[u64]) -> Vec<Result<Prepared, Box<Unprepared>>> {
     let cases: Vec<(u64, Sampled, Scenario)> = indices
         .par_iter()
@@ -77,11 +80,13 @@ pub fn prepare_batch(base: &Scenario, indices: &[u64]) -> Vec<Result<Prepared, B
         .into_par_iter()
         .map(|(key, s)| (key, start(s)))
         .collect();
+    let plans = FieldPlans::new(cases.iter().map(|(_, _, s)| s));
     cases
         .into_par_iter()
         .map(|(index, inputs, scenario)| {
             let start = starts[&trim_key(&scenario)].clone();
-            assemble(index, inputs, scenario, start)
+            let plan = plans.get(&scenario);
+            assemble(index, inputs, scenario, start, plan)
         })
         .collect()
 }
@@ -104,6 +109,7 @@ fn assemble(
     inputs: Sampled,
     scenario: Scenario,
     start: Start,
+    plan: Option<&FieldPlan>,
 ) -> Result<Prepared, Box<Unprepared>> {
     let (state, controller) = start.map_err(|cause| {
         Box::new(Unprepared {
@@ -116,7 +122,7 @@ fn assemble(
         index,
         inputs,
         sea: scenario.sea(inputs.stream),
-        wind: scenario.wind_series(inputs.stream),
+        wind: scenario.wind(inputs.stream, plan),
         scenario,
         state,
         controller,
@@ -129,6 +135,6 @@ impl Prepared {
     /// `inputs.stream`.
     pub fn new(index: u64, inputs: Sampled, scenario: Scenario) -> Result<Self, Box<Unprepared>> {
         let start = start(&scenario);
-        assemble(index, inputs, scenario, start)
+        assemble(index, inputs, scenario, start, None)
     }
 }

@@ -119,7 +119,7 @@ use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 use crate::model::airfoil::{Coefficients, Polar, PolarIndex};
 use crate::model::frame::{Motion, Pose, Vec3, Wrench};
 use crate::model::skew;
-use crate::model::wind::Inflow;
+use crate::model::wind::{FreeStream, Inflow};
 
 /// One blade element (AeroDyn v14 node: the element's centre).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -609,9 +609,8 @@ struct ElementSkew {
 /// apex's velocity from platform motion. AeroDyn 15 averages that relative wind over the
 /// blade nodes; at the apex it is the same for uniform wind and differs by the shear's
 /// curvature over the disc otherwise.
-fn rotor_skew(rotor: &Rotor, inflow: &Inflow, motion: &Motion) -> (f64, f64) {
-    let apex = motion.pose.point(&rotor.apex);
-    let wind = Vec3::new(inflow.speed_at(apex.z), 0.0, 0.0);
+fn rotor_skew(rotor: &Rotor, inflow: &impl FreeStream, motion: &Motion) -> (f64, f64) {
+    let wind = inflow.velocity_at(&motion.pose.point(&rotor.apex));
     let v = motion.pose.rotation.transpose() * (wind - motion.point_velocity(&rotor.apex));
     let xs = rotor.shaft_axis();
     (
@@ -782,14 +781,15 @@ fn solve_inflow_angle(section: &Section) -> Root<Induction> {
 
 /// Aerodynamic loads of the rotor at one instant, written into `out` (no allocation).
 ///
-/// `out` must come from [`RotorLoads::new`] for this rotor. Each element sees the wind at
-/// its own inertial height minus its velocity from platform motion and rotation (module
+/// `out` must come from [`RotorLoads::new`] for this rotor. Each element sees the free
+/// stream at its own inertial position (the sheared profile at its height, or a full field
+/// there: [`FreeStream`]) minus its velocity from platform motion and rotation (module
 /// docs); the element forces are summed into thrust and torque about x_s and into the
 /// wrench about the displaced PRP in inertial axes.
 pub fn rotor_loads(
     rotor: &Rotor,
     air_density: f64,
-    inflow: &Inflow,
+    inflow: &impl FreeStream,
     motion: &Motion,
     state: &RotorState,
     out: &mut RotorLoads,
@@ -808,7 +808,7 @@ pub fn rotor_loads(
         let spin = xs.cross(&axes.span) * state.speed;
         for (i, element) in rotor.elements.iter().enumerate() {
             let p = rotor.apex + axes.span * element.r;
-            let wind = Vec3::new(inflow.speed_at(motion.pose.point(&p).z), 0.0, 0.0);
+            let wind = inflow.velocity_at(&motion.pose.point(&p));
             let v_rel = to_body * (wind - motion.point_velocity(&p)) - spin * element.r;
             let vx = v_rel.dot(&axes.normal);
             let vy = -v_rel.dot(&axes.tangential);
@@ -837,7 +837,7 @@ pub fn rotor_loads(
             out.elements[blade * n + i] = sol;
         }
     }
-    let v = inflow.hub_speed;
+    let v = inflow.hub_speed();
     let dynamic = 0.5 * air_density * PI * rotor.tip_radius.powi(2) * v * v;
     let power = torque * state.speed;
     out.warm = true;

@@ -33,7 +33,7 @@ use crate::model::rigid_body::{self, Drivetrain, MassProperties, Topside};
 use crate::model::spar::Spar;
 use crate::model::structure::tower::{FlexibleTower, TOWER_MODES};
 use crate::model::waves::Sea;
-use crate::model::wind::{Inflow, WindSeries};
+use crate::model::wind::{FreeStream, Wind};
 use crate::scenario::Scenario;
 
 /// Index of the tower's modal coordinates (FA1, FA2, SS1, SS2, m).
@@ -156,8 +156,8 @@ impl System {
 pub struct Inputs<'a> {
     /// Waves and current.
     pub sea: &'a Sea,
-    /// Hub-height wind record.
-    pub wind: &'a WindSeries,
+    /// The wind: a hub-height record or a full field.
+    pub wind: &'a Wind,
     /// Generator torque (high-speed shaft), N·m.
     pub generator_torque: f64,
     /// Collective blade pitch, rad.
@@ -259,7 +259,7 @@ pub fn derivative(
     let omega = m.angular_velocity;
     let (q, rate) = tower_states(x);
     let nacelle = nacelle_motion(sys, x);
-    let inflow: Inflow = inputs
+    let inflow = inputs
         .wind
         .inflow_at(t, sys.shear_exponent, sys.rotor.apex.z);
     let rotor_state = RotorState {
@@ -349,7 +349,7 @@ pub fn derivative(
         }
     };
     ws.last = Evaluation {
-        inflow_speed: inflow.hub_speed,
+        inflow_speed: inflow.hub_speed(),
         acceleration,
         angular_acceleration,
         rotor_acceleration,
@@ -437,6 +437,7 @@ fn flexible_accelerations(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::wind::WindSeries;
     use std::path::Path;
 
     fn oc3() -> Scenario {
@@ -445,7 +446,7 @@ mod tests {
     }
 
     /// The failure of one evaluation at rest with the given sea and wind.
-    fn failure(s: &Scenario, sea: &Sea, wind: &WindSeries) -> Option<String> {
+    fn failure(s: &Scenario, sea: &Sea, wind: &Wind) -> Option<String> {
         let sys = System::new(s);
         let mut ws = Workspace::new(&sys);
         let inputs = Inputs {
@@ -465,7 +466,7 @@ mod tests {
     fn a_nan_load_is_named_by_its_model() {
         let s = oc3();
         let (env, current) = (s.environment, s.current);
-        let wind = WindSeries::steady(8.0);
+        let wind = Wind::Hub(WindSeries::steady(8.0));
         let mut sea = Sea::regular(6.0, 10.0, 0.0, env.water_depth, env.gravity, current);
         // The same evaluation with finite inputs succeeds, so the failures below are the NaNs'.
         assert_eq!(failure(&s, &sea, &wind), None);
@@ -473,7 +474,8 @@ mod tests {
         let cause = failure(&s, &sea, &wind).expect("a NaN wave fails");
         assert!(cause.starts_with("Morison: load is not finite"), "{cause}");
         let still = Sea::still(env.water_depth, env.gravity);
-        let cause = failure(&s, &still, &WindSeries::steady(f64::NAN)).expect("NaN wind fails");
+        let cause =
+            failure(&s, &still, &Wind::Hub(WindSeries::steady(f64::NAN))).expect("NaN wind fails");
         assert!(
             cause.starts_with("aerodynamic: load is not finite"),
             "{cause}"

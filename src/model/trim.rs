@@ -55,7 +55,7 @@ use crate::model::coupled::{
 };
 use crate::model::morison;
 use crate::model::waves::Sea;
-use crate::model::wind::WindSeries;
+use crate::model::wind::{Wind, WindSeries};
 use crate::scenario::Scenario;
 use crate::scenario::schema::InitialMode;
 use nalgebra::{Matrix6, Vector6};
@@ -243,7 +243,7 @@ pub fn initial_conditions(s: &Scenario) -> Result<(State, ControllerState), Trim
         current: s.current,
         ..Sea::still(env.water_depth, env.gravity)
     };
-    let wind = WindSeries::steady(s.wind.speed);
+    let wind = Wind::Hub(WindSeries::steady(s.wind.speed));
     let inputs = Inputs {
         sea: &sea,
         wind: &wind,
@@ -284,7 +284,7 @@ struct Trim<'a> {
     s: &'a Scenario,
     sys: System,
     sea: Sea,
-    wind: WindSeries,
+    wind: Wind,
     law: TorqueLaw,
     ws: coupled::Workspace,
     /// The rotor point of the latest evaluation (warm start).
@@ -307,7 +307,7 @@ impl<'a> Trim<'a> {
                 current: s.current,
                 ..Sea::still(env.water_depth, env.gravity)
             },
-            wind: WindSeries::steady(s.wind.speed),
+            wind: Wind::Hub(WindSeries::steady(s.wind.speed)),
             law: s.controller.torque_law(),
             ws: coupled::Workspace::new(&sys),
             last: None,

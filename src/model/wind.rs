@@ -15,12 +15,28 @@
 //! seed; the part of σ² outside `[Δf, 1/(2 dt)]` is missing unless
 //! [`TurbulenceParams::scale_to_sigma`] rescales the record to σ exactly (TurbSim's
 //! `ScaleIEC = 1`, hub scaling).
+//!
+//! A realisation's [`Wind`] is either that hub-point series or a full field
+//! ([`crate::model::wind_field`]); the rotor samples either through [`FreeStream`].
 
+use crate::model::frame::Vec3;
 use crate::model::waves::uniform_phase;
+use crate::model::wind_field::WindField;
 use rand::SeedableRng;
 use rand::rngs::Xoshiro256PlusPlus;
 use rustfft::FftPlanner;
 use rustfft::num_complex::Complex64;
+use std::sync::Arc;
+
+/// What the blade elements sample: the undisturbed wind velocity at an inertial point at one
+/// instant.
+pub trait FreeStream {
+    /// Wind velocity (inertial axes) at the inertial point p, m/s.
+    fn velocity_at(&self, p: &Vec3) -> Vec3;
+
+    /// The hub-height speed that scales the rotor's thrust and power coefficients, m/s.
+    fn hub_speed(&self) -> f64;
+}
 
 /// The free-stream wind at one instant, along +x.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -52,6 +68,90 @@ impl Inflow {
             return 0.0;
         }
         self.hub_speed * (z / self.hub_height).powf(self.shear_exponent)
+    }
+}
+
+impl FreeStream for Inflow {
+    /// The sheared profile along +x at the point's height: the hub-point series' inflow.
+    fn velocity_at(&self, p: &Vec3) -> Vec3 {
+        Vec3::new(self.speed_at(p.z), 0.0, 0.0)
+    }
+
+    fn hub_speed(&self) -> f64 {
+        self.hub_speed
+    }
+}
+
+/// The wind of one realisation (`wind.kind`).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Wind {
+    /// A hub-height record applied over the rotor with the shear profile (`"hub"`).
+    Hub(WindSeries),
+    /// A full three-component field over the rotor (`"field"`, `"turbsim"`), shared by the
+    /// realisations that read the same file.
+    Field(Arc<WindField>),
+}
+
+impl Wind {
+    /// What the rotor samples at time t: the series' sheared inflow (shear exponent and
+    /// reference height as [`WindSeries::inflow_at`]) or the field at t.
+    pub fn inflow_at(&self, t: f64, shear_exponent: f64, hub_height: f64) -> RotorInflow<'_> {
+        match self {
+            Self::Hub(series) => {
+                RotorInflow::Profile(series.inflow_at(t, shear_exponent, hub_height))
+            }
+            Self::Field(field) => RotorInflow::Field { field, t },
+        }
+    }
+
+    /// The wind at the undisplaced hub point (0, 0, `hub_height`) at t, inertial, m/s: the
+    /// series there (its shear factor is 1), or the field's (InflowWind's `Wind1VelX`,
+    /// `Wind1VelY`, `Wind1VelZ` at that point, the field's own hub height).
+    pub fn hub_velocity(&self, t: f64) -> Vec3 {
+        match self {
+            Self::Hub(series) => Vec3::new(series.speed_at(t), 0.0, 0.0),
+            Self::Field(field) => Vec3::from(field.hub_velocity(t)),
+        }
+    }
+
+    /// The hub-point series, when the wind is one.
+    pub fn hub_series(&self) -> Option<&WindSeries> {
+        match self {
+            Self::Hub(series) => Some(series),
+            Self::Field(_) => None,
+        }
+    }
+}
+
+/// The free stream of one instant: a sheared profile, or a field sampled at each point
+/// ([`WindField::velocity`]: bilinear in space, linear in time, frozen-turbulence advection).
+#[derive(Debug, Clone, Copy)]
+pub enum RotorInflow<'a> {
+    /// The hub-point series' profile.
+    Profile(Inflow),
+    /// A full field at time `t`, s.
+    Field {
+        /// The field.
+        field: &'a WindField,
+        /// Simulation time, s.
+        t: f64,
+    },
+}
+
+impl FreeStream for RotorInflow<'_> {
+    fn velocity_at(&self, p: &Vec3) -> Vec3 {
+        match self {
+            Self::Profile(inflow) => inflow.velocity_at(p),
+            Self::Field { field, t } => Vec3::from(field.velocity(p.x, p.y, p.z, *t)),
+        }
+    }
+
+    /// The field's u at the hub point (InflowWind's `Wind1VelX`).
+    fn hub_speed(&self) -> f64 {
+        match self {
+            Self::Profile(inflow) => inflow.hub_speed,
+            Self::Field { field, t } => field.hub_velocity(*t)[0],
+        }
     }
 }
 

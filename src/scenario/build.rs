@@ -4,6 +4,7 @@
 use super::checks::Checker;
 use super::error::ScenarioError;
 use super::schema::*;
+use super::wind::{self, WindSource};
 use super::{Sources, data, mass, steepness, structure, study_build};
 use crate::model::Environment;
 use crate::model::bem::Rotor;
@@ -70,7 +71,7 @@ pub struct InitialSpec {
 }
 
 /// The wind of the load case.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct WindSpec {
     /// Hub-height mean speed, m/s.
     pub speed: f64,
@@ -80,6 +81,8 @@ pub struct WindSpec {
     pub spectrum: SpectrumName,
     /// Power-law shear exponent.
     pub shear_exponent: f64,
+    /// What the rotor samples (`wind.kind`).
+    pub source: WindSource,
 }
 
 /// The sea state of the load case.
@@ -190,7 +193,7 @@ pub fn build(
         simulation: simulation(&c, &f.simulation)?,
         initial: initial(&c, &f.initial)?,
         gyroscopic: f.model.gyroscopic,
-        wind: wind(&c, &f.wind)?,
+        wind: wind(&c, &f.wind, &rotor, &simulation(&c, &f.simulation)?)?,
         waves: waves(&c, &f.waves, &environment, &mut warnings)?,
         current: current(&c, &f.current)?,
         rotor,
@@ -282,12 +285,18 @@ pub(super) fn environment(c: &Checker, e: &EnvironmentFile) -> Result<Environmen
     })
 }
 
-fn wind(c: &Checker, w: &WindFile) -> Result<WindSpec, ScenarioError> {
+fn wind(
+    c: &Checker,
+    w: &WindFile,
+    rotor: &Rotor,
+    simulation: &SimulationSpec,
+) -> Result<WindSpec, ScenarioError> {
     Ok(WindSpec {
         speed: c.within("wind.speed", w.speed, 0.0, 100.0, "m/s")?,
         ti: c.within("wind.ti", w.ti, 0.0, 1.0, "(fraction, not per cent)")?,
         spectrum: w.spectrum,
         shear_exponent: c.within("wind.shear_exponent", w.shear_exponent, 0.0, 1.0, "")?,
+        source: wind::source(c, w, rotor, simulation.total_duration())?,
     })
 }
 

@@ -30,6 +30,7 @@ mod structure;
 pub mod study;
 mod study_build;
 pub mod tables;
+pub mod wind;
 
 pub use build::{InitialSpec, Scenario, SimulationSpec, WaveSpec, WindSpec};
 pub use data::{MAX_LINE_STRAIN, MIN_STRIPS};
@@ -38,6 +39,7 @@ pub use error::ScenarioError;
 pub use memory::MemoryEstimate;
 pub use stored::{StoredScenario, from_document};
 pub use study_build::PROBABILITY_TOLERANCE;
+pub use wind::WindSource;
 
 use std::path::{Path, PathBuf};
 use toml::{Table, Value};

@@ -292,6 +292,41 @@ pub struct WindFile {
     pub spectrum: SpectrumName,
     /// Power-law shear exponent.
     pub shear_exponent: f64,
+    /// What the rotor samples (absent: the hub-point series).
+    #[serde(default)]
+    pub kind: WindKind,
+    /// The TurbSim .bts file of `kind = "turbsim"`, relative to the scenario file.
+    #[serde(default)]
+    pub file: Option<String>,
+    /// `[wind.grid]`: the generated field's grid (`kind = "field"`); absent, the NREL 5 MW
+    /// grid ([`crate::model::wind_field::FieldGrid::nrel5mw`]).
+    #[serde(default)]
+    pub grid: Option<WindGridFile>,
+}
+
+/// What the rotor samples (`wind.kind`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WindKind {
+    /// The hub-height series over the rotor with the shear profile.
+    #[default]
+    Hub,
+    /// A three-component field generated per realisation.
+    Field,
+    /// The field of a TurbSim .bts file (`wind.file`).
+    Turbsim,
+}
+
+/// `[wind.grid]`: each key absent keeps the NREL 5 MW default.
+#[derive(Debug, Clone, Copy, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WindGridFile {
+    /// Points across and up.
+    pub points: Option<usize>,
+    /// Width and height, m.
+    pub extent: Option<f64>,
+    /// Time step, s.
+    pub dt: Option<f64>,
 }
 
 /// Sea-state kinds.

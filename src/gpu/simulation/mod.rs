@@ -72,6 +72,7 @@ use crate::gpu::morison::SeaData;
 use crate::gpu::{kernels, simulation_source};
 use crate::model::coupled::System;
 use crate::scenario::Scenario;
+use crate::scenario::wind::gpu_refusal;
 use readback::Readback;
 use upload::{Batch, initial_state, sim_params};
 
@@ -220,7 +221,13 @@ impl Simulator {
         params.turning_capacity = self.settings.turning_capacity.max(2) as u32;
         // The device tables take owned records; a copy per batch is small next to its run.
         let seas: Vec<_> = batch.iter().map(|p| p.sea.clone()).collect();
-        let winds: Vec<_> = batch.iter().map(|p| p.wind.clone()).collect();
+        let winds = batch
+            .iter()
+            .map(|p| {
+                let refused = || GpuError::Model(gpu_refusal(&p.scenario).unwrap_or_default());
+                p.wind.hub_series().cloned().ok_or_else(refused)
+            })
+            .collect::<Result<Vec<_>, _>>()?;
         let sea_data = SeaData::new(&self.ctx, &seas, 0.5 * scenario.simulation.dt)?;
         let trips = trips_per_evaluation(scenario, sea_data.most_components);
         params.evaluations = budget::evaluations_per_dispatch(&self.ctx, &self.settings, trips)?;
