@@ -292,8 +292,9 @@ fn push_outputs(
 }
 
 /// The free stream averaged over every blade element's inertial position at (t, x) (the
-/// rotor on the nacelle, [`coupled::nacelle_motion`]), m/s:
-/// AeroDyn's disc average behind `RtVAvgxh` (the nodes' mean undisturbed inflow).
+/// rotor on the nacelle, [`coupled::nacelle_motion`]), m/s: the inflow part of AeroDyn's disc
+/// average behind `RtVAvgxh` (`DiskAvgValues`: the nodes' mean inflow less their mean motion,
+/// here the apex's velocity as for the hub series).
 fn disc_average_wind(sys: &System, inputs: &Inputs, t: f64, x: &State) -> Vec3 {
     let rotor = &sys.rotor;
     let inflow = inputs.wind.inflow_at(t, sys.shear_exponent, rotor.apex.z);
