@@ -5,13 +5,15 @@
 //! model: the recorded series (output samples × channels × 8 B), held twice while it is
 //! written (the record and the output table built from it); the turbulent wind record
 //! (n = time / [`WIND_DT`] + 1 samples: the complex spectrum and the FFT's scratch, 16 B each,
-//! and the speeds, 8 B); the sea's components. Everything else (blade elements, Morison
+//! and the speeds, 8 B) or the generated full field (points × steps × 30 B); the sea's
+//! components. Everything else (blade elements, Morison
 //! strips, mooring lines) is a few kilobytes.
 
 use super::Scenario;
 use super::environment::WIND_DT;
 use super::error::ScenarioError;
 use super::schema::WaveKind;
+use super::wind::WindSource;
 use crate::model::waves::WaveComponent;
 
 /// Memory assumed available when /proc/meminfo cannot be read (not Linux, or no MemAvailable):
@@ -22,6 +24,8 @@ pub const FALLBACK_AVAILABLE_BYTES: u64 = 1 << 30;
 const RECORD_SAMPLE_BYTES: f64 = 2.0 * 8.0;
 /// Bytes per wind sample: complex spectrum + FFT scratch (2 × 16 B) and the speed (8 B).
 const WIND_SAMPLE_BYTES: f64 = 40.0;
+/// Bytes per point and step of a generated field (`wind.kind = "field"`, [`MemoryEstimate`]).
+const FIELD_SAMPLE_BYTES: f64 = 12.0 + 6.0 + 12.0;
 
 /// The estimated allocation of one realisation, by part, in bytes.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -54,10 +58,16 @@ impl Scenario {
         let samples = (steps / every).floor() + 1.0;
         let channels = self.channels().len();
         let turbulent = self.wind.ti != 0.0 && self.wind.speed != 0.0;
-        let wind_samples = if turbulent {
-            (sim.total_duration() / WIND_DT).ceil() + 1.0
-        } else {
-            1.0
+        let wind = match &self.wind.source {
+            // At its peak the generated f32 field, its 16-bit storage and the field read back
+            // from that (12 + 6 + 12 B a point and step), more than the generation's 12 + 16.
+            WindSource::Field(g) => (g.points() * g.nt) as f64 * FIELD_SAMPLE_BYTES,
+            // One file's field, shared by every realisation.
+            WindSource::Turbsim(_) => 0.0,
+            WindSource::Hub if turbulent => {
+                ((sim.total_duration() / WIND_DT).ceil() + 1.0) * WIND_SAMPLE_BYTES
+            }
+            WindSource::Hub => WIND_SAMPLE_BYTES,
         };
         let components = match self.waves.kind {
             WaveKind::Still => 0,
@@ -68,7 +78,7 @@ impl Scenario {
             samples,
             channels,
             record: samples * channels as f64 * RECORD_SAMPLE_BYTES,
-            wind: wind_samples * WIND_SAMPLE_BYTES,
+            wind,
             sea: (components * std::mem::size_of::<WaveComponent>()) as f64,
         }
     }
