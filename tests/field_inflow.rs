@@ -227,12 +227,12 @@ fn the_field_gives_the_blade_root_2p_and_3p_energy_the_hub_series_lacks() {
         .collect();
     let mut energy = [[0.0; 3]; 2];
     for (k, e) in runs {
-        for h in 0..3 {
-            energy[k][h] += e[h];
+        for (sum, e) in energy[k].iter_mut().zip(e) {
+            *sum += e;
         }
     }
-    for h in 0..3 {
-        let ratio = finite("field / hub", h, energy[1][h] / energy[0][h]);
+    for (h, (hub, field)) in energy[0].iter().zip(&energy[1]).enumerate() {
+        let ratio = finite("field / hub", h, field / hub);
         println!("RootMyb1 {}P energy: field / hub = {ratio:.2}", h + 1);
         if h > 0 {
             assert!((1.5..10.0).contains(&ratio), "{}P: {ratio}", h + 1);
