@@ -114,6 +114,20 @@ fn compare_records(got: &Record, want: &Record, bound: f64) {
     }
 }
 
+/// `fowt wind` on the default scenario with `args`, writing `out`; it must succeed.
+fn fowt_wind(args: &[&str], out: &Path) {
+    let run = std::process::Command::new(env!("CARGO_BIN_EXE_fowt"))
+        .current_dir(root())
+        .args(["wind", "scenarios/oc3_hywind.toml"])
+        .args(args)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .expect("the fowt binary runs");
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(run.status.success(), "fowt wind {args:?}: {stderr}");
+}
+
 #[test]
 fn a_bts_written_by_fowt_wind_is_the_field_run() {
     let dir = scratch("bts");
@@ -123,23 +137,11 @@ fn a_bts_written_by_fowt_wind_is_the_field_run() {
         "simulation.duration=40",
         "wind.grid.points=7",
     ];
-    let mut args = vec!["wind", "scenarios/oc3_hywind.toml", "--index", "2"];
-    args.extend(["--set", "wind.kind=\"field\""]);
+    let mut args = vec!["--index", "2", "--set", "wind.kind=\"field\""];
     for s in set {
         args.extend(["--set", s]);
     }
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_fowt"))
-        .current_dir(root())
-        .args(&args)
-        .arg("--out")
-        .arg(&bts)
-        .output()
-        .expect("the fowt binary runs");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    fowt_wind(&args, &bts);
     let mut field = set.to_vec();
     field.push("wind.kind=\"field\"");
     let generated = run(&oc3(&field), 2);
@@ -272,24 +274,16 @@ fn load_error(dir: &Path, wind: &str, extra: &str) -> String {
 fn bad_wind_inputs_name_the_file_and_the_field() {
     let dir = scratch("errors");
     let bts = dir.join("short.bts");
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_fowt"))
-        .current_dir(root())
-        .args([
-            "wind",
-            "scenarios/oc3_hywind.toml",
+    fowt_wind(
+        &[
             "--set",
             "wind.ti=0.1",
             "--points",
             "5",
-        ])
-        .args(["--set", "simulation.duration=20", "--out"])
-        .arg(&bts)
-        .output()
-        .expect("the fowt binary runs");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+            "--set",
+            "simulation.duration=20",
+        ],
+        &bts,
     );
     let base = "speed = 11.4\nti = 0.1\nspectrum = \"kaimal\"\nshear_exponent = 0.14";
     let case = dir.join("case.toml");
