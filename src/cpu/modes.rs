@@ -21,7 +21,7 @@ use crate::model::coupled::{self, Inputs, STATE_LEN, System, Workspace};
 use crate::model::frame::{Motion, Pose, Wrench};
 use crate::model::structure::tower::TOWER_MODES;
 use crate::model::waves::Sea;
-use crate::model::wind::WindSeries;
+use crate::model::wind::{Wind, WindSeries};
 use crate::model::{catenary, hydrostatics, morison};
 use crate::scenario::Scenario;
 use crate::stats::decay::Decay;
@@ -145,7 +145,7 @@ pub fn system_modes(s: &Scenario) -> Result<Vec<SystemMode>, String> {
     let sys = System::new(s);
     let mut ws = Workspace::new(&sys);
     let sea = Sea::still(s.environment.water_depth, s.environment.gravity);
-    let wind = WindSeries::steady(0.0);
+    let wind = Wind::Hub(WindSeries::steady(0.0));
     let inputs = Inputs {
         sea: &sea,
         wind: &wind,
