@@ -9,7 +9,8 @@ mod common;
 use common::check::{Worst, finite, zip};
 use fowt::backend::{self, Backend, Choice};
 use fowt::channels::Fixed;
-use fowt::cpu::{self, RunOptions};
+use fowt::cpu::{self, CpuRunner, RunOptions};
+use fowt::ensemble;
 use fowt::ensemble::Prepared;
 use fowt::model::wind::Wind;
 use fowt::model::wind_field::{FieldGrid, WindField};
@@ -383,5 +384,51 @@ fn the_gpu_refuses_a_field_and_auto_runs_it_on_the_cpu() {
         auto.description.contains("on the CPU"),
         "{}",
         auto.description
+    );
+}
+
+#[test]
+fn a_batch_shares_each_bins_plan_and_gives_each_realisation_its_own_field() {
+    // The fatigue scatter study (six seeds per bin): realisations 0, 1 (bin 0) and 6, 7
+    // (bin 1) in one batch, which builds one plan per bin, and each alone, which builds its
+    // own: the same series bit for bit, whatever the batch.
+    let path = root().join("scenarios/fatigue_scatter.toml");
+    let set = [
+        "wind.kind=\"field\"",
+        "simulation.duration=10",
+        "simulation.transient=0",
+    ]
+    .map(String::from);
+    let s = scenario::load(&path, &set).expect("the study loads");
+    let indices = [0, 1, 6, 7];
+    let together = ensemble::run(&CpuRunner, &s, &indices, &indices).expect("batch");
+    let bits = |r: &ensemble::Realisation| -> Vec<Vec<u64>> {
+        let series = r.series.as_ref().expect("kept series");
+        let column = |c: Fixed| {
+            series.columns[c.index()]
+                .iter()
+                .map(|x| x.to_bits())
+                .collect()
+        };
+        vec![
+            column(Fixed::RootMyb1),
+            column(Fixed::Wind1VelX),
+            column(Fixed::Wind1VelZ),
+        ]
+    };
+    for (r, &i) in zip("realisations", &together, &indices) {
+        assert_eq!(r.status, Status::Ok, "realisation {i}");
+        let alone = ensemble::run(&CpuRunner, &s, &[i], &[i]).expect("alone");
+        assert_eq!(bits(r), bits(&alone[0]), "realisation {i}: batch and alone");
+    }
+    assert_ne!(
+        bits(&together[0]),
+        bits(&together[1]),
+        "seeds of a bin differ"
+    );
+    let mean = |r: &ensemble::Realisation| r.stats[Fixed::Wind1VelX.index()].mean;
+    assert!(
+        mean(&together[2]) > mean(&together[0]),
+        "bin 1 is windier than bin 0"
     );
 }
