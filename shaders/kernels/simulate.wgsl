@@ -77,6 +77,8 @@ fn channel_values(r: u32, t: u32, x: StateGpu, cmd: Commands, ev: Derivative) ->
     v[CH_RtAeroFxh] = ev.rotor.out.thrust / 1e3;
     v[CH_RotTorq] = lss_torque / 1e3;
     v[CH_RtVAvgxh] = dot(relative_wind, shaft);
+    // The hub-point series at the undisplaced hub (`Wind::hub_velocity`): along x only.
+    v[CH_Wind1VelX] = ev.hub_speed;
     v[CH_LSShftTq] = lss_torque / 1e3;
     let root = blade_root_moments(input, ev.rotor, transpose(nacelle_rot) * specific);
     v[CH_RootMxb1] = root.x / 1e3;
