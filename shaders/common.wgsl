@@ -387,6 +387,12 @@ struct SimParams {
     // OC3's additional linear damping and stiffness, surge..yaw (w of the second unused).
     damping: array<vec4<f32>, 2>,
     stiffness: array<vec4<f32>, 2>,
+    // The drivetrain's torsion DOF (src/model/structure/drivetrain.rs): on (1), K, C; the
+    // generator's inertia J_g (high-speed shaft, kg m^2).
+    torsion: u32,
+    torsion_spring: f32,
+    torsion_damping: f32,
+    generator_inertia: f32,
     tower: TowerGpu,
 }
 
@@ -412,7 +418,7 @@ struct TowerGpu {
     damping: array<vec4<f32>, 4>,
 }
 
-// The 22 continuous states (src/model/coupled.rs `State`), w components unused.
+// The 24 continuous states (src/model/coupled.rs `State`), w components unused.
 struct StateGpu {
     position: vec4<f32>,
     angles: vec4<f32>,
@@ -420,8 +426,9 @@ struct StateGpu {
     omega: vec4<f32>,
     azimuth: f32,
     speed: f32,
-    _pad0: u32,
-    _pad1: u32,
+    // Drivetrain twist (rad) and its rate, zero for a rigid shaft.
+    twist: f32,
+    twist_rate: f32,
     // Tower modal coordinates FA1, FA2, SS1, SS2 (m) and their rates.
     tower: vec4<f32>,
     tower_rate: vec4<f32>,

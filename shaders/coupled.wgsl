@@ -25,6 +25,7 @@ struct Derivative {
     angular_acceleration: vec3<f32>,
     tower_acceleration: vec4<f32>,
     rotor_acceleration: f32,
+    generator_acceleration: f32,
     hub_speed: f32,
     // SIM_CAUSE_NONE, SIM_CAUSE_MOORING (value: line) or SIM_CAUSE_SINGULAR.
     cause: u32,
@@ -120,13 +121,15 @@ fn derivative(r: u32, time: Time, t: f32, x: StateGpu, cmd: Commands, parts: Loa
         x.velocity.x, x.velocity.y, x.velocity.z, euler.rates.x, euler.rates.y, euler.rates.z,
     );
 
-    ev.rotor_acceleration = (ev.rotor.out.torque - sim.gearbox_ratio * cmd.torque)
-        / sim.shaft_inertia;
+    let shaft_acc = shaft_accelerations(x, ev.rotor.out.torque, cmd.torque);
+    ev.rotor_acceleration = shaft_acc.rotor;
+    ev.generator_acceleration = shaft_acc.generator;
     let nacelle_rot = rotation_matrix(input.pose.rotation.xyz);
-    let spin = sim.spin_inertia * (nacelle_rot * shaft_axis());
+    let shaft = nacelle_rot * shaft_axis();
+    let spin = spin_about_shaft(x, shaft_acc);
     var gyroscopic = vec3<f32>(0.0);
     if sim.gyroscopic != 0u {
-        gyroscopic = cross(input.angular_velocity.xyz, spin * x.speed);
+        gyroscopic = cross(input.angular_velocity.xyz, shaft * spin.x);
     }
     let buoyant = buoyancy(x.position.xyz, x.angles.xyz);
     var loads = Wrench(ev.rotor.out.force.xyz, ev.rotor.out.moment.xyz);
@@ -137,7 +140,7 @@ fn derivative(r: u32, time: Time, t: f32, x: StateGpu, cmd: Commands, parts: Loa
     loads = wrench_add(loads, weight(sim.structure, rot, sim.gravity));
     let inertial = velocity_terms(sim.structure, rot, omega);
     loads.force -= inertial.force;
-    loads.moment -= inertial.moment + gyroscopic + spin * ev.rotor_acceleration;
+    loads.moment -= inertial.moment + gyroscopic + shaft * spin.y;
     var mass = mass_matrix(sim.structure, rot);
     var k = 0u;
     for (var i = 0u; i < 6u; i++) {
@@ -154,7 +157,7 @@ fn derivative(r: u32, time: Time, t: f32, x: StateGpu, cmd: Commands, parts: Loa
         let shift = rot * modes_sum(sim.tower.first_moment, x.tower);
         loads.moment += cross(shift, vec3<f32>(0.0, 0.0, -sim.gravity));
         let rotor = Wrench(ev.rotor.out.force.xyz, ev.rotor.out.moment.xyz);
-        let shaft_moment = gyroscopic + spin * ev.rotor_acceleration;
+        let shaft_moment = gyroscopic + shaft * spin.y;
         modal = tower_forces(rotor, shaft_moment, rot, omega, x.tower) + tower_restoring(x);
     }
     let b = array<f32, SYSTEM_DOFS>(
@@ -178,8 +181,8 @@ fn derivative(r: u32, time: Time, t: f32, x: StateGpu, cmd: Commands, parts: Loa
         vec4<f32>(ev.angular_acceleration, 0.0),
         x.speed,
         ev.rotor_acceleration,
-        0u,
-        0u,
+        x.twist_rate,
+        ev.rotor_acceleration - ev.generator_acceleration,
         x.tower_rate,
         ev.tower_acceleration,
     );

@@ -13,6 +13,8 @@ fn state_axpy(x: StateGpu, h: f32, k: StateGpu) -> StateGpu {
     out.omega += h * k.omega;
     out.azimuth += h * k.azimuth;
     out.speed += h * k.speed;
+    out.twist += h * k.twist;
+    out.twist_rate += h * k.twist_rate;
     out.tower += h * k.tower;
     out.tower_rate += h * k.tower_rate;
     return out;

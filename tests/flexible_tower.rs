@@ -220,7 +220,7 @@ fn platform_decay_periods_barely_move_with_the_flexible_tower() {
 
 #[test]
 fn dofs_the_coupled_model_lacks_are_refused_by_name() {
-    for name in ["flap1", "flap2", "edge1", "drivetrain"] {
+    for name in ["flap1", "flap2", "edge1"] {
         let set = format!("model.dofs.{name}=true");
         let err = load(&[&set]).expect_err("refused").to_string();
         assert!(err.contains(&format!("model.dofs.{name}")), "{err}");

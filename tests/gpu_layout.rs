@@ -258,6 +258,10 @@ fn rust_layouts() -> Vec<RustLayout> {
             rna,
             damping,
             stiffness,
+            torsion,
+            torsion_spring,
+            torsion_damping,
+            generator_inertia,
             tower
         }),
         rust_layout!(TowerGpu {
@@ -285,8 +289,8 @@ fn rust_layouts() -> Vec<RustLayout> {
             omega,
             azimuth,
             speed,
-            _pad0,
-            _pad1,
+            twist,
+            twist_rate,
             tower,
             tower_rate
         }),

@@ -60,8 +60,11 @@ fn channel_values(r: u32, t: u32, x: StateGpu, cmd: Commands, ev: Derivative) ->
     let shaft_thrust = dot(shaft, ev.rotor.out.force.xyz + sim.rotor_mass * specific);
     let apex_velocity = input.velocity.xyz + cross(input.angular_velocity.xyz, nacelle_rot * bem.apex.xyz);
     let relative_wind = vec3<f32>(ev.hub_speed, 0.0, 0.0) - apex_velocity;
-    let generator_speed = sim.gearbox_ratio * x.speed;
-    let lss_torque = ev.rotor.out.torque - sim.rotor_inertia * ev.rotor_acceleration;
+    let generator_speed = sim.gearbox_ratio * (x.speed - x.twist_rate);
+    var lss_torque = ev.rotor.out.torque - sim.rotor_inertia * ev.rotor_acceleration;
+    if sim.torsion != 0u {
+        lss_torque = shaft_torque(x);
+    }
     v[CH_Time] = seconds(t);
     v[CH_Wave1Elev] = kinematics(r, vec3<f32>(0.0), time_at(t)).pressure / sim.gravity;
     for (var i = 0u; i < 3u; i++) {
@@ -83,10 +86,10 @@ fn channel_values(r: u32, t: u32, x: StateGpu, cmd: Commands, ev: Derivative) ->
     let root = blade_root_moments(input, ev.rotor, transpose(nacelle_rot) * specific);
     v[CH_RootMxb1] = root.x / 1e3;
     v[CH_RootMyb1] = root.y / 1e3;
-    let spin = sim.spin_inertia * shaft;
+    let spin = spin_about_shaft(x, ShaftAccelerations(ev.rotor_acceleration, ev.generator_acceleration));
     var momentum = vec3<f32>(0.0);
     if sim.gyroscopic != 0u {
-        momentum = spin * x.speed;
+        momentum = shaft * spin.x;
     }
     let part = PartMotion(
         Wrench(ev.rotor.out.force.xyz, ev.rotor.out.moment.xyz),
@@ -95,7 +98,7 @@ fn channel_values(r: u32, t: u32, x: StateGpu, cmd: Commands, ev: Derivative) ->
         ev.acceleration,
         ev.angular_acceleration,
         momentum,
-        spin * ev.rotor_acceleration,
+        shaft * spin.y,
     );
     var base = tower_base_loads(part);
     var yaw_bearing = yaw_bearing_loads(part);
@@ -235,6 +238,7 @@ fn check_state(s: ptr<function, SimState>, x: StateGpu) {
         x.azimuth, x.speed,
         x.tower.x, x.tower.y, x.tower.z, x.tower.w,
         x.tower_rate.x, x.tower_rate.y, x.tower_rate.z, x.tower_rate.w,
+        x.twist, x.twist_rate,
     );
     for (var i = 0u; i < STATE_LEN; i++) {
         // No isinf/isnan in WGSL, and implementations may fold them away: a finite f32 is
@@ -280,7 +284,7 @@ fn start_step(s: ptr<function, SimState>) {
         let c = (*s).controller;
         let next = controller_step(
             ControllerStateGpu(c.x, c.y, c.z, c.w),
-            sim.gearbox_ratio * (*s).x.speed,
+            sim.gearbox_ratio * ((*s).x.speed - (*s).x.twist_rate),
             sim.dt,
         );
         (*s).controller = vec4<f32>(next.filtered_speed, next.speed_error_integral, next.pitch, next.torque);

@@ -116,7 +116,7 @@ pub fn simulate(p: &Prepared, rotor_locked: bool) -> RunOutput {
                 &s.controller,
                 &law,
                 &mut ctrl,
-                n * x[coupled::ROTOR_SPEED],
+                n * coupled::generator_speed(&x),
                 dt,
             );
         }
@@ -182,10 +182,15 @@ fn push_outputs(
         Wind::Field(_) => disc_average_wind(sys, inputs, t, x),
     } - apex_velocity;
     let speed = x[coupled::ROTOR_SPEED];
-    let generator_speed = d.gearbox_ratio * speed;
+    let generator_speed = d.gearbox_ratio * coupled::generator_speed(x);
     let rpm = 30.0 / PI;
-    // ElastoDyn's RotTorq = LSShftTq: the aerodynamic torque less what spins the rotor up.
-    let lss_torque = ws.rotor.torque - d.rotor_inertia * last.rotor_acceleration;
+    // ElastoDyn's RotTorq = LSShftTq: the aerodynamic torque less what spins the rotor up (the
+    // spring and damper's torque with the drivetrain's torsion DOF, the same by the rotor's
+    // equation).
+    let lss_torque = match &sys.torsion {
+        None => ws.rotor.torque - d.rotor_inertia * last.rotor_acceleration,
+        Some(k) => k.shaft_torque(x[coupled::TWIST], x[coupled::TWIST_RATE]),
+    };
     // Each value goes to its channel's column by name (`channels::Fixed`, the list the GPU's
     // `CH_*` slots come from too), so the order of the list is defined in one place.
     let mut v = vec![0.0; record.columns.len()];
@@ -225,14 +230,15 @@ fn push_outputs(
         0,
         &(nacelle.pose.rotation.transpose() * (gravity - apex_acceleration)),
     );
-    let spin_inertia = d.spin_inertia() * shaft;
+    let (momentum, spin_up) =
+        coupled::spin(sys, x, last.rotor_acceleration, last.generator_acceleration);
     let spin = Spin {
         momentum: if sys.gyroscopic {
-            spin_inertia * speed
+            shaft * momentum
         } else {
             Vec3::zeros()
         },
-        spin_up: spin_inertia * last.rotor_acceleration,
+        spin_up: shaft * spin_up,
     };
     let mut yaw_bearing = structural::yaw_bearing_loads(
         &sys.topside,

@@ -693,6 +693,14 @@ pub struct SimParams {
     pub damping: [[f32; 4]; 2],
     /// OC3 additional linear stiffness, surge..yaw.
     pub stiffness: [[f32; 4]; 2],
+    /// 1 when the drivetrain's torsion is a DOF.
+    pub torsion: u32,
+    /// Its spring K, N·m/rad.
+    pub torsion_spring: f32,
+    /// Its damper C, N·m·s/rad.
+    pub torsion_damping: f32,
+    /// J_g, the generator's inertia about the high-speed shaft, kg·m².
+    pub generator_inertia: f32,
     /// The flexible tower (all zero for the rigid one).
     pub tower: TowerGpu,
 }
@@ -737,7 +745,7 @@ pub struct TowerGpu {
     pub damping: [[f32; 4]; 4],
 }
 
-/// The 22 continuous states of [`crate::model::coupled::State`], f32, vec4-padded.
+/// The 24 continuous states of [`crate::model::coupled::State`], f32, vec4-padded.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
 pub struct StateGpu {
@@ -753,10 +761,10 @@ pub struct StateGpu {
     pub azimuth: f32,
     /// Rotor speed, rad/s.
     pub speed: f32,
-    /// Padding.
-    pub _pad0: u32,
-    /// Padding.
-    pub _pad1: u32,
+    /// Drivetrain twist, rad (zero for a rigid shaft).
+    pub twist: f32,
+    /// Its rate, rad/s.
+    pub twist_rate: f32,
     /// Tower modal coordinates FA1, FA2, SS1, SS2, m.
     pub tower: [f32; 4],
     /// Their rates, m/s.

@@ -51,6 +51,8 @@ pub const WIND_WGSL: &str = include_str!("../../shaders/wind.wgsl");
 pub const RIGID_BODY_WGSL: &str = include_str!("../../shaders/rigid_body.wgsl");
 /// `shaders/structural.wgsl`: blade-root and tower-base loads.
 pub const STRUCTURAL_WGSL: &str = include_str!("../../shaders/structural.wgsl");
+/// `shaders/drivetrain.wgsl`: the rotor and generator on their shaft.
+pub const DRIVETRAIN_WGSL: &str = include_str!("../../shaders/drivetrain.wgsl");
 /// `shaders/tower.wgsl`: the flexible tower's terms.
 pub const TOWER_WGSL: &str = include_str!("../../shaders/tower.wgsl");
 /// `shaders/coupled.wgsl`: the coupled state derivative.
@@ -140,6 +142,7 @@ pub fn simulation_source(entry: &str) -> String {
         CONTROLLER_WGSL,
         RIGID_BODY_WGSL,
         STRUCTURAL_WGSL,
+        DRIVETRAIN_WGSL,
         TOWER_WGSL,
         COUPLED_WGSL,
         RK4_WGSL,

@@ -31,6 +31,7 @@ use crate::model::hydrostatics;
 use crate::model::morison::{self, AdditionalLoads, Morison};
 use crate::model::rigid_body::{self, Drivetrain, MassProperties, Topside};
 use crate::model::spar::Spar;
+use crate::model::structure::drivetrain::{self, Torsion};
 use crate::model::structure::tower::{FlexibleTower, TOWER_MODES};
 use crate::model::waves::Sea;
 use crate::model::wind::{FreeStream, Wind};
@@ -40,8 +41,12 @@ use crate::scenario::Scenario;
 pub const TOWER: usize = 14;
 /// Index of the tower's modal rates.
 pub const TOWER_RATE: usize = TOWER + TOWER_MODES;
+/// Index of the drivetrain's twist δ (rotor azimuth less the generator's, rad).
+pub const TWIST: usize = TOWER_RATE + TOWER_MODES;
+/// Index of the twist rate δ̇.
+pub const TWIST_RATE: usize = TWIST + 1;
 /// Number of continuous states.
-pub const STATE_LEN: usize = TOWER_RATE + TOWER_MODES;
+pub const STATE_LEN: usize = TWIST_RATE + 1;
 /// DOFs solved together each evaluation: the platform's six and the tower's modes.
 pub const SYSTEM_DOFS: usize = 6 + TOWER_MODES;
 /// Index of the first Euler angle.
@@ -120,6 +125,8 @@ pub struct System {
     pub shear_exponent: f64,
     /// The flexible tower, `None` for the rigid one.
     pub tower: Option<FlexibleTower>,
+    /// The drivetrain's torsion spring and damper, `None` for the rigid shaft.
+    pub torsion: Option<Torsion>,
 }
 
 impl System {
@@ -138,6 +145,7 @@ impl System {
             gyroscopic: s.gyroscopic,
             shear_exponent: s.wind.shear_exponent,
             tower: s.tower.clone(),
+            torsion: s.torsion,
         }
     }
 
@@ -177,6 +185,8 @@ pub struct Evaluation {
     pub angular_acceleration: Vec3,
     /// Rotor acceleration, rad/s².
     pub rotor_acceleration: f64,
+    /// Generator acceleration (low-speed side), rad/s²: the rotor's with a rigid shaft.
+    pub generator_acceleration: f64,
     /// Tower modal accelerations, m/s² (zero for the rigid tower).
     pub tower_acceleration: [f64; TOWER_MODES],
 }
@@ -306,19 +316,29 @@ pub fn derivative(
     ];
 
     let d = &sys.drivetrain;
-    let rotor_acceleration = if inputs.rotor_locked {
-        0.0
-    } else {
-        (ws.rotor.torque - d.gearbox_ratio * inputs.generator_torque) / d.shaft_inertia()
+    let (rotor_acceleration, generator_acceleration) = match (inputs.rotor_locked, &sys.torsion) {
+        (true, _) => (0.0, 0.0),
+        (false, None) => {
+            let a =
+                (ws.rotor.torque - d.gearbox_ratio * inputs.generator_torque) / d.shaft_inertia();
+            (a, a)
+        }
+        (false, Some(k)) => k.accelerations(
+            d,
+            ws.rotor.torque,
+            inputs.generator_torque,
+            x[TWIST],
+            x[TWIST_RATE],
+        ),
     };
     let shaft = nacelle.pose.rotation * sys.rotor.shaft_axis();
-    let spin = d.spin_inertia() * shaft;
+    let (momentum, spin_up) = spin(sys, x, rotor_acceleration, generator_acceleration);
     let gyroscopic = if sys.gyroscopic {
-        nacelle.angular_velocity.cross(&(spin * x[ROTOR_SPEED]))
+        nacelle.angular_velocity.cross(&(shaft * momentum))
     } else {
         Vec3::zeros()
     };
-    let shaft_moment = gyroscopic + spin * rotor_acceleration;
+    let shaft_moment = gyroscopic + shaft * spin_up;
 
     let additional = morison::additional_loads(&sys.additional_loads, &platform_dofs, &qdot);
     finite(load::ADDITIONAL, &additional)?;
@@ -331,7 +351,7 @@ pub fn derivative(
         + sys.structure.weight(r, g);
     let inertial = sys.structure.velocity_terms(r, &omega);
     loads.force -= inertial.force;
-    loads.moment -= inertial.moment + gyroscopic + spin * rotor_acceleration;
+    loads.moment -= inertial.moment + gyroscopic + shaft * spin_up;
     let mass = sys.structure.mass_matrix(r) + hydro.added_mass;
     let (acceleration, angular_acceleration, tower_acceleration) = match &sys.tower {
         None => {
@@ -353,6 +373,7 @@ pub fn derivative(
         acceleration,
         angular_acceleration,
         rotor_acceleration,
+        generator_acceleration,
         tower_acceleration,
     };
 
@@ -367,9 +388,32 @@ pub fn derivative(
         x[ROTOR_SPEED]
     };
     dx[ROTOR_SPEED] = rotor_acceleration;
+    dx[TWIST] = x[TWIST_RATE];
+    dx[TWIST_RATE] = rotor_acceleration - generator_acceleration;
     dx[TOWER..TOWER + TOWER_MODES].copy_from_slice(&rate);
     dx[TOWER_RATE..TOWER_RATE + TOWER_MODES].copy_from_slice(&tower_acceleration);
     Ok(dx)
+}
+
+/// The generator's speed (low-speed side) in state `x`, rad/s: the rotor's less the
+/// drivetrain's twist rate (zero for a rigid shaft).
+pub fn generator_speed(x: &State) -> f64 {
+    x[ROTOR_SPEED] - x[TWIST_RATE]
+}
+
+/// The spinning parts' angular momentum about the shaft (N·m·s) in state `x` and its rate
+/// (N·m) at the rotor and generator accelerations `rotor`, `generator`: `J_s Ω` and `J_s Ω̇`
+/// with `J_s = J_r + N J_g` for a rigid shaft, [`drivetrain::angular_momentum`] of the two
+/// speeds with the torsion DOF.
+pub fn spin(sys: &System, x: &State, rotor: f64, generator: f64) -> (f64, f64) {
+    let d = &sys.drivetrain;
+    match sys.torsion {
+        None => (d.spin_inertia() * x[ROTOR_SPEED], d.spin_inertia() * rotor),
+        Some(_) => (
+            drivetrain::angular_momentum(d, x[ROTOR_SPEED], generator_speed(x)),
+            drivetrain::angular_momentum(d, rotor, generator),
+        ),
+    }
 }
 
 /// Fixed-point iterations of [`settle_tower`]: the modal loads depend on the deflection only

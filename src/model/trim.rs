@@ -234,6 +234,11 @@ pub fn initial_conditions(s: &Scenario) -> Result<(State, ControllerState), Trim
         }
         InitialMode::Trim => operating_point(s).map(|p| (p.state, p.controller))?,
     };
+    let mut x = x;
+    if let Some(k) = &s.torsion {
+        // At rest in the drivetrain the shaft carries the generator's torque: K δ = N T_gen.
+        x[coupled::TWIST] = s.drivetrain.gearbox_ratio * c.torque / k.spring;
+    }
     if s.tower.is_none() {
         return Ok((x, c));
     }
@@ -295,9 +300,11 @@ impl<'a> Trim<'a> {
     fn new(s: &'a Scenario) -> Self {
         // The platform's equilibrium is the rigid model's: the tower's deflection moves the
         // centre of mass by centimetres, and the tower is settled after
-        // ([`initial_conditions`]).
+        // ([`initial_conditions`]); the drivetrain's steady twist does not change the rotor's
+        // balance of torques.
         let sys = System {
             tower: None,
+            torsion: None,
             ..System::new(s)
         };
         let env = &s.environment;

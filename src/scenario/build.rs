@@ -13,6 +13,7 @@ use crate::model::controller::ControllerParams;
 use crate::model::morison::{AdditionalLoads, MorisonCoefficients};
 use crate::model::rigid_body::{Drivetrain, MassProperties, Topside};
 use crate::model::spar::Spar;
+use crate::model::structure::drivetrain::Torsion;
 use crate::model::structure::tower::FlexibleTower;
 use crate::model::waves::{Current, CurrentProfile};
 use crate::scenario::study::Study;
@@ -145,6 +146,8 @@ pub struct Scenario {
     pub drivetrain: Drivetrain,
     /// The flexible tower's modes of `[model.dofs]`; `None` for the rigid tower.
     pub tower: Option<FlexibleTower>,
+    /// The drivetrain's torsion of `[model.dofs] drivetrain`; `None` for a rigid shaft.
+    pub torsion: Option<Torsion>,
     /// The ensemble study of the `[ensemble]` section, if any.
     pub study: Option<Study>,
     /// The merged, overridden TOML tree (stored with outputs so a run can be repeated).
@@ -189,6 +192,7 @@ pub fn build(
         &drivetrain,
         environment.gravity,
     )?;
+    let torsion = structure::torsion(&c, &f, &turbine_file)?;
     let scenario = Scenario {
         seed: f.seed,
         simulation: simulation(&c, &f.simulation)?,
@@ -202,6 +206,7 @@ pub fn build(
         topside,
         drivetrain,
         tower,
+        torsion,
         spar: data::spar(&c, &f.platform.geometry, &environment)?,
         morison: data::morison(&c, &f.platform.hydrodynamics)?,
         additional_loads: data::additional_loads(&c, &f.platform.additional_loads)?,

@@ -205,8 +205,8 @@ pub struct ModelFile {
 
 /// `[model.dofs]`: which flexible-structure DOFs the coupled model carries (ElastoDyn's
 /// TwFADOF1/2, TwSSDOF1/2, FlapDOF1/2, EdgeDOF, DrTrDOF). All off by default for now: the
-/// GPU kernel has the rigid model only, and the verified numbers are the rigid model's. The
-/// blade and drivetrain DOFs are refused until the coupled model has them.
+/// verified numbers are the rigid model's (the tower and the drivetrain run on the CPU and the
+/// GPU). The blade DOFs are refused until the coupled model has them.
 #[derive(Debug, Clone, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DofsFile {

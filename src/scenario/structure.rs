@@ -1,5 +1,5 @@
 //! Step 4 for the flexible structure: the `[model.dofs]` switches and the turbine's
-//! `[structure]` data built into the coupled model's flexible tower.
+//! `[structure]` data built into the coupled model's flexible tower and drivetrain torsion.
 
 use super::checks::Checker;
 use super::error::ScenarioError;
@@ -8,22 +8,18 @@ use crate::model::bem::Rotor;
 use crate::model::frame::Vec3;
 use crate::model::rigid_body::Drivetrain;
 use crate::model::structure::beam::{self, StructureFile};
+use crate::model::structure::drivetrain::Torsion;
 use crate::model::structure::tower::{FlexibleTower, TopMasses, TowerDofs};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// The tower DOFs of `[model.dofs]`; the DOFs the coupled model does not have yet refused.
 fn tower_dofs(c: &Checker, d: &DofsFile) -> Result<TowerDofs, ScenarioError> {
-    for (on, name) in [
-        (d.flap1, "flap1"),
-        (d.flap2, "flap2"),
-        (d.edge1, "edge1"),
-        (d.drivetrain, "drivetrain"),
-    ] {
+    for (on, name) in [(d.flap1, "flap1"), (d.flap2, "flap2"), (d.edge1, "edge1")] {
         if on {
             return c.fail(
                 &format!("model.dofs.{name}"),
-                "the coupled model has no blade or drivetrain DOFs yet (only the linearised \
-                 structural model of `fowt modes` has them): set it false",
+                "the coupled model has no blade DOFs yet (only the linearised structural \
+                 model of tests/structure_modes.rs has them): set it false",
             );
         }
     }
@@ -31,6 +27,54 @@ fn tower_dofs(c: &Checker, d: &DofsFile) -> Result<TowerDofs, ScenarioError> {
         fore_aft: [d.tower_fa1, d.tower_fa2],
         side_to_side: [d.tower_ss1, d.tower_ss2],
     })
+}
+
+/// The structure file named by the turbine's `[structure]`, its path and the tower named
+/// there; `what` names the DOFs that need it, for the error.
+fn structure_file(
+    c: &Checker,
+    f: &ScenarioFile,
+    turbine_file: &Path,
+    what: &str,
+) -> Result<(StructureFile, PathBuf), ScenarioError> {
+    let Some(named) = &f.turbine.structure else {
+        return c.fail(
+            "turbine.structure",
+            format!(
+                "[model.dofs] switches {what} on: the turbine file needs a [structure] table \
+                 naming the structure file and its tower"
+            ),
+        );
+    };
+    let dir = turbine_file.parent().unwrap_or(Path::new("."));
+    let path = dir.join(&named.file);
+    Ok((beam::read_toml(&path)?, path))
+}
+
+/// The drivetrain's torsion of `[model.dofs] drivetrain`, `None` when it is off.
+pub(super) fn torsion(
+    c: &Checker,
+    f: &ScenarioFile,
+    turbine_file: &Path,
+) -> Result<Option<Torsion>, ScenarioError> {
+    if !f.model.dofs.drivetrain {
+        return Ok(None);
+    }
+    let (file, path) = structure_file(c, f, turbine_file, "the drivetrain DOF")?;
+    let d = file.drivetrain;
+    for (name, v) in [("spring_Nmprad", d.spring), ("damping_Nmsprad", d.damping)] {
+        if !(v.is_finite() && v >= 0.0) || (name == "spring_Nmprad" && v == 0.0) {
+            return Err(ScenarioError::field(
+                &path,
+                format!("drivetrain.{name}"),
+                format!("must be a finite number > 0 (≥ 0 for the damping), got {v}"),
+            ));
+        }
+    }
+    Ok(Some(Torsion {
+        spring: d.spring,
+        damping: d.damping,
+    }))
 }
 
 /// The flexible tower of the scenario, `None` when every tower DOF is off.
@@ -46,16 +90,12 @@ pub(super) fn flexible_tower(
     if !dofs.any() {
         return Ok(None);
     }
-    let Some(named) = &f.turbine.structure else {
-        return c.fail(
-            "turbine.structure",
-            "[model.dofs] switches tower DOFs on: the turbine file needs a [structure] table \
-             naming the structure file and its tower",
-        );
-    };
-    let dir = turbine_file.parent().unwrap_or(Path::new("."));
-    let path = dir.join(&named.file);
-    let file: StructureFile = beam::read_toml(&path)?;
+    let (file, path) = structure_file(c, f, turbine_file, "tower DOFs")?;
+    let named = f
+        .turbine
+        .structure
+        .as_ref()
+        .expect("structure_file checked it");
     let tower = match named.tower.as_str() {
         "tower_oc3" => file.tower_oc3,
         "tower_onshore" => file.tower_onshore,

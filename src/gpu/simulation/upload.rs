@@ -85,9 +85,10 @@ impl StateGpu {
             omega: v(coupled::OMEGA),
             azimuth: x[coupled::AZIMUTH] as f32,
             speed: x[coupled::ROTOR_SPEED] as f32,
+            twist: x[coupled::TWIST] as f32,
+            twist_rate: x[coupled::TWIST_RATE] as f32,
             tower: std::array::from_fn(|a| x[coupled::TOWER + a] as f32),
             tower_rate: std::array::from_fn(|a| x[coupled::TOWER_RATE + a] as f32),
-            ..Default::default()
         }
     }
 
@@ -102,6 +103,8 @@ impl StateGpu {
         }
         x[coupled::AZIMUTH] = self.azimuth as f64;
         x[coupled::ROTOR_SPEED] = self.speed as f64;
+        x[coupled::TWIST] = self.twist as f64;
+        x[coupled::TWIST_RATE] = self.twist_rate as f64;
         for a in 0..TOWER_MODES {
             x[coupled::TOWER + a] = self.tower[a] as f64;
             x[coupled::TOWER_RATE + a] = self.tower_rate[a] as f64;
@@ -189,6 +192,10 @@ pub(super) fn sim_params(s: &Scenario, sys: &System, realisations: usize) -> Sim
         damping: diagonal(&sys.additional_loads.damping),
         stiffness: diagonal(&sys.additional_loads.stiffness),
         tower: TowerGpu::new(sys.tower.as_ref()),
+        torsion: sys.torsion.is_some() as u32,
+        torsion_spring: sys.torsion.map_or(0.0, |k| k.spring as f32),
+        torsion_damping: sys.torsion.map_or(0.0, |k| k.damping as f32),
+        generator_inertia: d.generator_inertia as f32,
         ..Default::default()
     }
 }

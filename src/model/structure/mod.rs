@@ -8,9 +8,11 @@
 //! - [`generalised`]: ElastoDyn's generalised mass, stiffness and damping of the modes;
 //! - [`system`]: the linearised structural model of the land-based turbine and its natural
 //!   modes;
-//! - [`tower`]: the flexible tower's modes in the coupled model of the floating turbine.
+//! - [`tower`]: the flexible tower's modes in the coupled model of the floating turbine;
+//! - [`drivetrain`]: the drivetrain's torsion DOF in the coupled model.
 
 pub mod beam;
+pub mod drivetrain;
 pub mod floating;
 pub mod generalised;
 pub mod modes;

@@ -1,9 +1,10 @@
-//! Parity of the GPU ensemble simulation with the flexible tower (shaders/tower.wgsl, f32,
-//! both decompositions) with the CPU reference (src/model/structure/tower.rs, f64): 30 s
-//! trajectories of the OC3 load case in turbulent wind and an irregular sea with every tower
-//! mode on, the bounds of tests/gpu_parity_step.rs `trajectories` for the platform DOFs and
-//! the tower's channels, and its DEL bound for the fatigue channels (the tower-base moment now
-//! from the flexible model).
+//! Parity of the GPU ensemble simulation with the flexible structure (shaders/tower.wgsl,
+//! shaders/drivetrain.wgsl, f32, both decompositions) with the CPU reference
+//! (src/model/structure/tower.rs, drivetrain.rs, f64): 30 s trajectories of the OC3 load case
+//! in turbulent wind and an irregular sea with every tower mode and the drivetrain's torsion
+//! on, the bounds of tests/gpu_parity_step.rs `trajectories` for the platform DOFs, the
+//! tower's and the drivetrain's channels and the tower-top loads, and its DEL bound for the
+//! fatigue channels (the tower-base moment now from the flexible model).
 //!
 //! Fails under `CI=true` without an adapter (tests/common); `FOWT_PARITY_SEED` repeats a run.
 
@@ -36,6 +37,7 @@ fn load_case(seed: u64) -> Scenario {
         "model.dofs.tower_fa2=true".into(),
         "model.dofs.tower_ss1=true".into(),
         "model.dofs.tower_ss2=true".into(),
+        "model.dofs.drivetrain=true".into(),
     ];
     scenario::load(Path::new("scenarios/oc3_hywind.toml"), &sets).expect("load case")
 }
@@ -88,6 +90,10 @@ fn trajectories(sim: &Simulator, seed: u64) {
     compare_group(&gpu, &cpu, &["YawBrFxp", "YawBrFyp", "YawBrFzp"], 1e-3);
     compare_group(&gpu, &cpu, &["YawBrMxp", "YawBrMyp", "YawBrMzp"], 1e-3);
     compare_group(&gpu, &cpu, &["TwrBsMxt", "TwrBsMyt"], 1e-3);
+    // The drivetrain: rotor and generator speeds, and the shaft torque through the spring.
+    compare_group(&gpu, &cpu, &["RotSpeed"], 1e-3);
+    compare_group(&gpu, &cpu, &["GenSpeed"], 1e-3);
+    compare_group(&gpu, &cpu, &["LSShftTq"], 1e-3);
     // DELs as tests/gpu_parity_step.rs: 1e-2 relative.
     let mut worst = Worst::new("30 s DELs, relative (realisation, channel, exponent)");
     for (g, c) in zip("realisations", &gpu, &cpu) {
@@ -102,8 +108,8 @@ fn trajectories(sim: &Simulator, seed: u64) {
 }
 
 #[test]
-fn flexible_tower_trajectories_and_dels_match_the_cpu() {
-    let _runtime = RuntimeDir::set("gpu_parity_tower");
+fn flexible_structure_trajectories_and_dels_match_the_cpu() {
+    let _runtime = RuntimeDir::set("gpu_parity_structure");
     let Some(ctx) = context() else { return };
     let seed = seed();
     println!("seed {seed} (FOWT_PARITY_SEED={seed} repeats this run)");
