@@ -413,7 +413,10 @@ impl Sea {
     /// negligible; `e^{−k(z+2h)}` grows from there and is lost only if `e^{−2kh}` underflows,
     /// i.e. where it is below `e^{−kh}` < 1e-154 at every point. The heading's `sin_cos` is
     /// shared by consecutive components of one heading, and components advance in groups of
-    /// eight (`GROUP`) so that their recurrences overlap.
+    /// eight (`GROUP`) so that their recurrences overlap; a group adds its terms to running
+    /// sums per point and lane (component i of every group into lane i), and the lanes are
+    /// summed once per point after the last group, so a group's step at a point is a few
+    /// vector operations with no sum across lanes.
     ///
     /// Two shortcuts follow from the depth decay (most of a spar's draft sees only the long
     /// waves):
@@ -437,7 +440,8 @@ impl Sea {
     /// their own. Points above the SWL get zero (waves and current stop there, as in
     /// `kinematics`); points below the seabed are evaluated one by one with `kinematics`.
     /// Unequal spacing only costs more runs, found once per call into a fixed `[_; 16]` on
-    /// the stack (more are taken in pieces).
+    /// the stack; more runs, or more than 64 points (`PIECE`, the lane sums' room), are taken
+    /// in pieces.
     ///
     /// # Panics
     /// If `s` and `out` differ in length.
@@ -473,10 +477,12 @@ impl Sea {
         let mut runs = [Run::default(); MAX_RUNS];
         let mut next = 0;
         while next < s.len() {
+            let start = next;
+            let end = (start + PIECE).min(s.len());
             let mut count = 0;
-            while count < MAX_RUNS && next < s.len() {
+            while count < MAX_RUNS && next < end {
                 if wet(next) {
-                    let run = run_from(s, next, &wet);
+                    let run = run_from(&s[..end], next, &wet);
                     next += run.len;
                     runs[count] = oriented(run, axis.z);
                     count += 1;
@@ -484,23 +490,51 @@ impl Sea {
                     next += 1;
                 }
             }
+            let mut lanes = [[[0.0; GROUP]; SUMS]; PIECE];
+            let mut sums = Sums {
+                start,
+                lanes: &mut lanes[..next - start],
+            };
             let line = Line { origin, axis, s };
             let mut headings = Headings::default();
             let mut groups = self.components.chunks_exact(GROUP);
             for group in &mut groups {
                 let group: &[WaveComponent; GROUP] = group.try_into().expect("chunks_exact");
-                self.add_group(group, &mut headings, &scales, &line, t, &runs[..count], out);
+                self.add_group(
+                    group,
+                    &mut headings,
+                    &scales,
+                    &line,
+                    t,
+                    &runs[..count],
+                    &mut sums,
+                );
             }
             for c in groups.remainder() {
-                self.add_group(&[*c], &mut headings, &scales, &line, t, &runs[..count], out);
+                self.add_group(
+                    &[*c],
+                    &mut headings,
+                    &scales,
+                    &line,
+                    t,
+                    &runs[..count],
+                    &mut sums,
+                );
+            }
+            for (o, sum) in out[start..next].iter_mut().zip(sums.lanes.iter()) {
+                let total = sum.map(tree_sum);
+                o.velocity += Vec3::new(total[0], total[1], total[2]);
+                o.acceleration += Vec3::new(total[3], total[4], total[5]);
+                o.pressure += total[6];
             }
         }
     }
 
-    /// Adds the components of `group` along `runs` of `line` to `out` (see
+    /// Adds the components of `group` along `runs` of `line` to `sums` (see
     /// [`Sea::kinematics_along`]). Their recurrences are independent, so a group of
-    /// [`GROUP`] runs side by side and hides their latency; the group's terms are summed at
-    /// each point before they join `out`.
+    /// [`GROUP`] runs side by side and hides their latency; each lane's terms join that
+    /// lane's running sums at each point, which are summed across lanes once all groups
+    /// are in.
     #[allow(clippy::too_many_arguments)]
     fn add_group<const N: usize>(
         &self,
@@ -510,7 +544,7 @@ impl Sea {
         line: &Line,
         t: f64,
         runs: &[Run],
-        out: &mut [Kinematics],
+        sums: &mut Sums,
     ) {
         let Line { origin, axis, s } = *line;
         let terms = group.map(|c| Terms::new(self, &c, headings.of(c.direction), axis, scales));
@@ -540,7 +574,7 @@ impl Sea {
                 let at = |(sin, cos): &([f64; N], [f64; N])| (sin[i], cos[i]);
                 Recurrence::new(&terms[i], up[i], at(&angle), at(&step_angle), step_up[i])
             }));
-            lanes.walk_dispatched(deep, &coefficients, &Run { len, ..*run }, out);
+            lanes.walk_dispatched(deep, &coefficients, &Run { len, ..*run }, sums);
         }
     }
 }
@@ -604,11 +638,9 @@ fn visited<const N: usize>(terms: &[Terms; N], up: &[f64; N], run: &Run, budget:
     }
 }
 
-/// `Σᵢ aᵢ bᵢ`, summed as a balanced tree (the upper half of the products onto the lower,
-/// until one is left), a fixed order that vector units can follow.
-#[inline(always)]
-fn dot<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
-    let mut p: [f64; N] = std::array::from_fn(|i| a[i] * b[i]);
+/// `Σᵢ pᵢ`, summed as a balanced tree (the upper half onto the lower, until one is left), a
+/// fixed order that vector units can follow.
+fn tree_sum<const N: usize>(mut p: [f64; N]) -> f64 {
     let mut width = N;
     while width > 1 {
         let upper = width.div_ceil(2);
@@ -618,6 +650,34 @@ fn dot<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
         width = upper;
     }
     p[0]
+}
+
+/// Sums [`Sea::kinematics_along`] accumulates per point: velocity x, y, z, acceleration x,
+/// y, z, dynamic pressure.
+const SUMS: usize = 7;
+
+/// Most points whose sums one piece of [`Sea::kinematics_along`] holds (longer lists are
+/// taken in consecutive pieces): 28 KiB on the stack, zeroed per piece, so sized for the
+/// spar's ≈ 62 points.
+const PIECE: usize = 64;
+
+/// The [`SUMS`] of one point, lane by lane: lane i holds the terms of the components at
+/// position i of their groups, so that a group adds its terms with lane-wise vector
+/// operations and the lanes are summed once per point, not once per group.
+type LaneSums = [[f64; GROUP]; SUMS];
+
+/// `lanes[i] += c[i] x[i]` for the group's lanes i < N.
+#[inline(always)]
+fn add_products<const N: usize>(lanes: &mut [f64; GROUP], c: &[f64; N], x: &[f64; N]) {
+    for i in 0..N {
+        lanes[i] += c[i] * x[i];
+    }
+}
+
+/// The lane sums of the points `start, start + 1, …` of one piece.
+struct Sums<'a> {
+    start: usize,
+    lanes: &'a mut [LaneSums],
 }
 
 /// Components [`Sea::kinematics_along`] advances side by side.
@@ -694,22 +754,21 @@ impl Terms {
     }
 }
 
-/// The amplitudes of a group's [`Terms`], lane by lane.
-struct Coefficients<const N: usize> {
-    vel: [[f64; N]; 3],
-    acc: [[f64; N]; 3],
-    pressure: [f64; N],
-}
+/// The amplitudes of a group's [`Terms`], lane by lane, in the order of [`SUMS`].
+struct Coefficients<const N: usize>([[f64; N]; SUMS]);
 
 impl<const N: usize> Coefficients<N> {
     fn of(terms: &[Terms; N]) -> Self {
-        let lane =
-            |f: &dyn Fn(&Terms) -> f64| -> [f64; N] { std::array::from_fn(|i| f(&terms[i])) };
-        Self {
-            vel: std::array::from_fn(|d| lane(&|w| w.vel[d])),
-            acc: std::array::from_fn(|d| lane(&|w| w.acc[d])),
-            pressure: lane(&|w| w.pressure),
-        }
+        Self(std::array::from_fn(|d| {
+            std::array::from_fn(|i| {
+                let w = &terms[i];
+                match d {
+                    0..3 => w.vel[d],
+                    3..6 => w.acc[d - 3],
+                    _ => w.pressure,
+                }
+            })
+        }))
     }
 }
 
@@ -802,55 +861,45 @@ impl<const N: usize> Walk<N> {
     /// [`Walk::walk`], `DEEP` or not, compiled for AVX2 where the CPU has it (detected at
     /// run time: the default x86-64 target has only SSE2). No FMA is enabled, so both
     /// versions round identically.
-    fn walk_dispatched(
-        &mut self,
-        deep: bool,
-        k: &Coefficients<N>,
-        run: &Run,
-        out: &mut [Kinematics],
-    ) {
+    fn walk_dispatched(&mut self, deep: bool, k: &Coefficients<N>, run: &Run, sums: &mut Sums) {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU has AVX2, just checked.
-            return unsafe { self.walk_avx2(deep, k, run, out) };
+            return unsafe { self.walk_avx2(deep, k, run, sums) };
         }
         if deep {
-            self.walk::<true>(k, run, out);
+            self.walk::<true>(k, run, sums);
         } else {
-            self.walk::<false>(k, run, out);
+            self.walk::<false>(k, run, sums);
         }
     }
 
     /// [`Walk::walk`] compiled with AVX2.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    fn walk_avx2(&mut self, deep: bool, k: &Coefficients<N>, run: &Run, out: &mut [Kinematics]) {
+    fn walk_avx2(&mut self, deep: bool, k: &Coefficients<N>, run: &Run, sums: &mut Sums) {
         if deep {
-            self.walk::<true>(k, run, out);
+            self.walk::<true>(k, run, sums);
         } else {
-            self.walk::<false>(k, run, out);
+            self.walk::<false>(k, run, sums);
         }
     }
 
-    /// Adds the group's terms at the `run.len` points of `run` to `out`; `DEEP` leaves the
-    /// `down` phasors out (see [`Sea::kinematics_along`]).
+    /// Adds the group's terms at the `run.len` points of `run` to their lane sums; `DEEP`
+    /// leaves the `down` phasors out (see [`Sea::kinematics_along`]).
     #[inline(always)]
-    fn walk<const DEEP: bool>(&mut self, k: &Coefficients<N>, run: &Run, out: &mut [Kinematics]) {
-        let mut j = run.first as isize;
+    fn walk<const DEEP: bool>(&mut self, k: &Coefficients<N>, run: &Run, sums: &mut Sums) {
+        let mut j = run.first as isize - sums.start as isize;
         for _ in 0..run.len {
             let [chc, chs, shs, shc] = self.products::<DEEP>();
-            let o = &mut out[j as usize];
-            o.velocity += Vec3::new(
-                dot(&k.vel[0], &chc),
-                dot(&k.vel[1], &chc),
-                dot(&k.vel[2], &shs),
-            );
-            o.acceleration += Vec3::new(
-                dot(&k.acc[0], &chs),
-                dot(&k.acc[1], &chs),
-                dot(&k.acc[2], &shc),
-            );
-            o.pressure += dot(&k.pressure, &chc);
+            let [vx, vy, vz, ax, ay, az, p] = &mut sums.lanes[j as usize];
+            add_products(vx, &k.0[0], &chc);
+            add_products(vy, &k.0[1], &chc);
+            add_products(vz, &k.0[2], &shs);
+            add_products(ax, &k.0[3], &chs);
+            add_products(ay, &k.0[4], &chs);
+            add_products(az, &k.0[5], &shc);
+            add_products(p, &k.0[6], &chc);
             self.up.step();
             if !DEEP {
                 self.down.step();
