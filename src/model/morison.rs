@@ -147,14 +147,19 @@ pub fn morison_loads(
 ) -> MorisonLoads {
     let pose = &motion.pose;
     let e: Vec3 = pose.rotation.column(2).into();
+    let transverse = Mat3::identity() - e * e.transpose();
+    let spin = motion.angular_velocity.cross(&e);
     let mut sum = Sum {
         m,
         rho: env.water_density,
         sea,
         motion,
         e,
-        transverse: Mat3::identity() - e * e.transpose(),
+        transverse,
+        spin,
+        transverse_centripetal: transverse * motion.angular_velocity.cross(&spin),
         t,
+        strips: AxisSums::default(),
         loads: MorisonLoads {
             wrench: Wrench::zero(),
             added_mass: Matrix6::zeros(),
@@ -176,7 +181,42 @@ pub fn morison_loads(
         }
     }
     sum.flush(&mut batch);
+    let strips = &sum.strips;
+    sum.loads.wrench += Wrench {
+        force: strips.force,
+        moment: e.cross(&strips.z_force),
+    };
+    add_axis_mass(
+        &mut sum.loads.added_mass,
+        &transverse,
+        &e,
+        strips.mass_moments,
+    );
     sum.loads
+}
+
+/// The strips' loads summed along the body axis: a strip at body height z sits at `r = z e`
+/// from the PRP, so its moment `r × f = e × (z f)` and its added-mass block (`add_axis_mass`)
+/// need only these sums.
+#[derive(Default)]
+struct AxisSums {
+    /// `Σ f`.
+    force: Vec3,
+    /// `Σ z f`.
+    z_force: Vec3,
+    /// `Σ m`, `Σ m z`, `Σ m z²` of the added masses.
+    mass_moments: [f64; 3],
+}
+
+impl AxisSums {
+    fn add(&mut self, z: f64, force: Vec3, mass: f64) {
+        self.force += force;
+        self.z_force += z * force;
+        let [m0, m1, m2] = &mut self.mass_moments;
+        *m0 += mass;
+        *m1 += mass * z;
+        *m2 += mass * z * z;
+    }
 }
 
 /// The running sum of [`morison_loads`] and what its terms need.
@@ -189,7 +229,12 @@ struct Sum<'a> {
     e: Vec3,
     /// `I − e eᵀ`.
     transverse: Mat3,
+    /// `ω × e`: a body-axis point at height z moves at `v + z ω × e`.
+    spin: Vec3,
+    /// `(I − e eᵀ) ω × (ω × e)`: the transverse centripetal acceleration per unit height.
+    transverse_centripetal: Vec3,
     t: f64,
+    strips: AxisSums,
     loads: MorisonLoads,
 }
 
@@ -221,24 +266,19 @@ impl Sum<'_> {
     }
 
     /// Drag, inertia, pressure on the area change and added mass of the wetted part (body
-    /// height z, length dl) of a strip.
+    /// height z, length dl) of a strip, into the axis sums.
     fn add_strip(&mut self, strip: &Strip, z: f64, dl: f64, kin: &Kinematics) {
         let (rho, c, motion) = (self.rho, &self.m.coefficients, self.motion);
-        let pose = &motion.pose;
-        let body = Vec3::new(0.0, 0.0, z);
-        let x = pose.point(&body);
-        let r = x - pose.position;
         let transverse = &self.transverse;
-        let u_rel = transverse * (kin.velocity - motion.point_velocity(&body));
+        let u_rel = transverse * (kin.velocity - (motion.velocity + z * self.spin));
         let mass = rho * c.added_mass * strip.area * dl;
         // ΔA < 0 on a taper narrowing upward: its face looks up and is pushed down.
         let pressure = rho * kin.pressure * strip.area_change * (dl / strip.length);
         let force = 0.5 * rho * c.drag * strip.diameter * dl * u_rel.norm() * u_rel
             + rho * (1.0 + c.added_mass) * strip.area * dl * (transverse * kin.acceleration)
-            - mass * (transverse * centripetal(motion, &r))
+            - (mass * z) * self.transverse_centripetal
             + pressure * self.e;
-        self.loads.wrench += Wrench::force_at(force, &x, &pose.position);
-        add_point_mass(&mut self.loads.added_mass, mass, transverse, &r);
+        self.strips.add(z, force, mass);
     }
 
     /// Keel pressure (Froude–Krylov), axial drag and the added mass's reaction to the
@@ -257,11 +297,12 @@ impl Sum<'_> {
         let inertia = -keel_mass * e.dot(&centripetal(motion, &r));
         let force = (drag + pressure + inertia) * e;
         self.loads.wrench += Wrench::force_at(force, &x, &pose.position);
-        add_point_mass(
+        let z = m.keel_z;
+        add_axis_mass(
             &mut self.loads.added_mass,
-            keel_mass,
             &(e * e.transpose()),
-            &r,
+            e,
+            [keel_mass, keel_mass * z, keel_mass * z * z],
         );
     }
 }
@@ -285,21 +326,24 @@ fn wetted(strip: &Strip, z_prp: f64, cos_tilt: f64) -> Option<(f64, f64)> {
     (top > lo).then_some((0.5 * (lo + top), top - lo))
 }
 
-/// Adds a mass m at offset r from the PRP, accelerated only along the projector Q, to the
-/// 6×6 matrix acting on `[a; α]`: its acceleration is `a + α × r = a − [r]× α`, its load
-/// `−m Q (a − [r]× α)` and the moment `r × ·`, so the block is
-/// `m [Q, −Q[r]×; [r]×Q, −[r]×Q[r]×]` (symmetric, since Q is).
-fn add_point_mass(matrix: &mut Matrix6<f64>, m: f64, q: &Mat3, r: &Vec3) {
-    let rx = r.cross_matrix();
-    let q_rx = q * rx;
+/// Adds masses on the body axis, accelerated only along the projector Q, to the 6×6 matrix
+/// acting on `[a; α]`. A mass m at `r = z e` from the PRP accelerates as
+/// `a + α × r = a − [r]× α`, its load is `−m Q (a − [r]× α)` and the moment `r × ·`, so its
+/// block is `m [Q, −Q[r]×; [r]×Q, −[r]×Q[r]×]` (symmetric, since Q is); with `[r]× = z [e]×`
+/// the masses' blocks sum to `[M₀ Q, −M₁ Q[e]×; M₁ [e]×Q, −M₂ [e]×Q[e]×]`, from their
+/// `moments` `[M₀, M₁, M₂] = [Σ m, Σ m z, Σ m z²]`.
+fn add_axis_mass(matrix: &mut Matrix6<f64>, q: &Mat3, e: &Vec3, moments: [f64; 3]) {
+    let [m0, m1, m2] = moments;
+    let ex = e.cross_matrix();
+    let q_ex = q * ex;
     let mut block = |row: usize, col: usize, b: Mat3| {
         let mut view = matrix.fixed_view_mut::<3, 3>(row, col);
-        view += m * b;
+        view += b;
     };
-    block(0, 0, *q);
-    block(0, 3, -q_rx);
-    block(3, 0, rx * q);
-    block(3, 3, -rx * q_rx);
+    block(0, 0, m0 * q);
+    block(0, 3, -m1 * q_ex);
+    block(3, 0, m1 * ex * q);
+    block(3, 3, -m2 * ex * q_ex);
 }
 
 /// OC3's additional linear loads `F_i = −B_i q̇_i − C_i q_i` at the PRP (Jonkman 2010 §4,
