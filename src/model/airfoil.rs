@@ -33,7 +33,14 @@ pub struct Coefficients {
 
 /// Wraps an angle into [−π, π).
 pub fn wrap_angle(alpha: f64) -> f64 {
-    (alpha + PI).rem_euclid(2.0 * PI) - PI
+    let shifted = alpha + PI;
+    // In range, `rem_euclid` returns its argument unchanged: the same bits without its
+    // `fmod` (the usual case: one per BEM residual evaluation).
+    if (0.0..2.0 * PI).contains(&shifted) {
+        shifted - PI
+    } else {
+        shifted.rem_euclid(2.0 * PI) - PI
+    }
 }
 
 impl Polar {

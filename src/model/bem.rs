@@ -120,9 +120,17 @@
 //! - **No repeated evaluation.** Brent carries the inductions and polar coefficients of its
 //!   best point, so the loads reuse them instead of evaluating R once more.
 //!
-//! Prandtl's `exp`/`acos` are kept exact. The floor that remains is ≈ 5 evaluations per
-//! element, each with one `sin_cos`, two `exp` and two `acos` (≈ 60–80 ns on the benchmark
-//! machine).
+//! - **Saturated loss factors.** Where Prandtl's exponent is ≥ 40 (the hub loss of all but
+//!   the innermost elements) `acos(e⁻ˣ)` is `π/2` to the last bit, so its `exp` and `acos`
+//!   are skipped (`SATURATED_LOSS_EXPONENT` has the proof); the polar look-up's angle wrap
+//!   skips its `fmod` when the angle is already in range. Both bit-identical.
+//! - **Inlined `sin_cos`.** The residual's `sin_cos` is the wave kinematics' vector one
+//!   (`waves::sin_cos`, within 4e-16 of libm) at one lane, inlined instead of a libm call;
+//!   the root moves by far less than [`PHI_TOLERANCE`].
+//!
+//! Prandtl's `exp`/`acos` are otherwise kept exact. The floor that remains is ≈ 5
+//! evaluations per element, each with one `sin_cos`, one `exp` and one `acos`
+//! (BENCHMARKS.md: 5.4 per element in the design case).
 
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
@@ -130,6 +138,7 @@ use crate::model::airfoil::{Coefficients, Polar, PolarIndex};
 use crate::model::frame::{Motion, Pose, Vec3, Wrench};
 use crate::model::skew;
 use crate::model::tower_influence::Tower;
+use crate::model::waves;
 use crate::model::wind::{FreeStream, Inflow};
 
 /// One blade element (AeroDyn v14 node: the element's centre).
@@ -433,7 +442,15 @@ impl<'a> Section<'a> {
     /// Prandtl tip × hub loss factor (module docs), floored as AeroDyn 15 does so that
     /// k stays finite at the tip.
     fn loss_factor(&self, abs_sin_phi: f64) -> f64 {
-        let prandtl = |f: f64| 2.0 / PI * (-f / abs_sin_phi).exp().min(1.0).acos();
+        let prandtl = |f: f64| {
+            let x = f / abs_sin_phi;
+            let angle = if x >= SATURATED_LOSS_EXPONENT {
+                FRAC_PI_2
+            } else {
+                (-x).exp().min(1.0).acos()
+            };
+            2.0 / PI * angle
+        };
         let tip = self.tip_loss.map_or(1.0, prandtl);
         let hub = self.hub_loss.map_or(1.0, prandtl);
         (tip * hub).max(1e-4)
@@ -441,7 +458,7 @@ impl<'a> Section<'a> {
 
     /// Ning's residual and the inductions at reflected angle `phi_c` (module docs).
     fn induction(&self, phi_c: f64) -> Induction {
-        let (s, c) = phi_c.sin_cos();
+        let ([s], [c]) = waves::sin_cos(&[phi_c]);
         // One reflection of the velocity triangle reverses the lift the momentum balance sees.
         // The polar wraps α, so the unwrapped reflection serves.
         let alpha = self.sign * phi_c + self.phase - self.theta;
@@ -502,6 +519,14 @@ impl<'a> Section<'a> {
         (phi_c, induction.residual, induction)
     }
 }
+
+/// Where Prandtl's exponent `x = f / |sin φ|` is at least this, `acos(e⁻ˣ)` is `FRAC_PI_2` to
+/// the last bit, so [`Section::loss_factor`] skips its `exp` and `acos` (the hub loss of
+/// every element but the innermost, whose `f = B (r − R_hub)/(2 R_hub)` is tens). Proof:
+/// `e⁻⁴⁰ < 4.3e-18` and `acos y = π/2 − y − O(y³)`, while `π/2` lies 6.1e-17 above its double
+/// `FRAC_PI_2` and half an ulp there is 1.1e-16, so `π/2 − y` rounds to `FRAC_PI_2` (glibc's
+/// `acos` is correctly rounded; `prandtl_saturation_is_bit_exact` checks the host's libm).
+const SATURATED_LOSS_EXPONENT: f64 = 40.0;
 
 /// Buhl's (2005, NREL/TP-500-36834) empirical high-induction relation solved for a, in
 /// Ning's (2014) form with the loss factor F.
@@ -907,6 +932,22 @@ mod tests {
         let root = brent(f, f(0.0), f(1.0));
         assert!((root.phi - 0.739_085_133_215_160_6).abs() < 1e-10);
         assert!(root.bracket <= PHI_TOLERANCE);
+    }
+
+    #[test]
+    fn prandtl_saturation_is_bit_exact() {
+        // The shortcut of `SATURATED_LOSS_EXPONENT` must give the bits of the full formula
+        // from the threshold to past exp's underflow (745) and at infinity (|sin φ| = 0).
+        let full = |x: f64| (-x).exp().min(1.0).acos();
+        let mut x = SATURATED_LOSS_EXPONENT;
+        while x < 800.0 {
+            assert_eq!(full(x), FRAC_PI_2, "x = {x}");
+            x += 0.0137;
+        }
+        assert_eq!(full(f64::INFINITY), FRAC_PI_2);
+        // Below the threshold the shortcut would be wrong somewhere: the bound is not loose
+        // by orders of magnitude.
+        assert_ne!(full(36.0), FRAC_PI_2);
     }
 
     #[test]

@@ -469,8 +469,29 @@ impl Sea {
         if self.components.is_empty() {
             return;
         }
+        let line = Line { origin, axis, s };
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2, just checked.
+            return unsafe { self.add_waves_avx2(&line, t, out) };
+        }
+        self.add_waves(&line, t, out);
+    }
+
+    /// [`Sea::add_waves`] compiled with AVX2 (detected at run time: the default x86-64
+    /// target has only SSE2). No FMA is enabled, so both versions round identically.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn add_waves_avx2(&self, line: &Line, t: f64, out: &mut [Kinematics]) {
+        self.add_waves(line, t, out);
+    }
+
+    /// The wave terms of [`Sea::kinematics_along`] at the points of `line`, added to `out`.
+    #[inline(always)]
+    fn add_waves(&self, line: &Line, t: f64, out: &mut [Kinematics]) {
+        let &Line { origin, axis, s } = line;
         let wet = |j: usize| {
-            let z = point(j).z;
+            let z = (origin + s[j] * axis).z;
             (-self.depth..=0.0).contains(&z)
         };
         let scales = Scales::of(self);
@@ -495,7 +516,6 @@ impl Sea {
                 start,
                 lanes: &mut lanes[..next - start],
             };
-            let line = Line { origin, axis, s };
             let mut headings = Headings::default();
             let mut groups = self.components.chunks_exact(GROUP);
             for group in &mut groups {
@@ -504,7 +524,7 @@ impl Sea {
                     group,
                     &mut headings,
                     &scales,
-                    &line,
+                    line,
                     t,
                     &runs[..count],
                     &mut sums,
@@ -515,7 +535,7 @@ impl Sea {
                     &[*c],
                     &mut headings,
                     &scales,
-                    &line,
+                    line,
                     t,
                     &runs[..count],
                     &mut sums,
@@ -536,6 +556,7 @@ impl Sea {
     /// lane's running sums at each point, which are summed across lanes once all groups
     /// are in.
     #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
     fn add_group<const N: usize>(
         &self,
         group: &[WaveComponent; N],
@@ -574,7 +595,12 @@ impl Sea {
                 let at = |(sin, cos): &([f64; N], [f64; N])| (sin[i], cos[i]);
                 Recurrence::new(&terms[i], up[i], at(&angle), at(&step_angle), step_up[i])
             }));
-            lanes.walk_dispatched(deep, &coefficients, &Run { len, ..*run }, sums);
+            let run = Run { len, ..*run };
+            if deep {
+                lanes.walk::<true>(&coefficients, &run, sums);
+            } else {
+                lanes.walk::<false>(&coefficients, &run, sums);
+            }
         }
     }
 }
@@ -640,6 +666,7 @@ fn visited<const N: usize>(terms: &[Terms; N], up: &[f64; N], run: &Run, budget:
 
 /// `Σᵢ pᵢ`, summed as a balanced tree (the upper half onto the lower, until one is left), a
 /// fixed order that vector units can follow.
+#[inline(always)]
 fn tree_sum<const N: usize>(mut p: [f64; N]) -> f64 {
     let mut width = N;
     while width > 1 {
@@ -729,6 +756,7 @@ struct Terms {
 }
 
 impl Terms {
+    #[inline(always)]
     fn new(sea: &Sea, c: &WaveComponent, heading: (f64, f64), axis: &Vec3, sc: &Scales) -> Self {
         let (dsin, dcos) = heading;
         let kh = c.k * sea.depth;
@@ -858,33 +886,6 @@ impl<const N: usize> Walk<N> {
         }
     }
 
-    /// [`Walk::walk`], `DEEP` or not, compiled for AVX2 where the CPU has it (detected at
-    /// run time: the default x86-64 target has only SSE2). No FMA is enabled, so both
-    /// versions round identically.
-    fn walk_dispatched(&mut self, deep: bool, k: &Coefficients<N>, run: &Run, sums: &mut Sums) {
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU has AVX2, just checked.
-            return unsafe { self.walk_avx2(deep, k, run, sums) };
-        }
-        if deep {
-            self.walk::<true>(k, run, sums);
-        } else {
-            self.walk::<false>(k, run, sums);
-        }
-    }
-
-    /// [`Walk::walk`] compiled with AVX2.
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    fn walk_avx2(&mut self, deep: bool, k: &Coefficients<N>, run: &Run, sums: &mut Sums) {
-        if deep {
-            self.walk::<true>(k, run, sums);
-        } else {
-            self.walk::<false>(k, run, sums);
-        }
-    }
-
     /// Adds the group's terms at the `run.len` points of `run` to their lane sums; `DEEP`
     /// leaves the `down` phasors out (see [`Sea::kinematics_along`]).
     #[inline(always)]
@@ -993,9 +994,10 @@ pub fn uniform_phase(rng: &mut Xoshiro256PlusPlus) -> f64 {
 /// lanes go to libm), then the minimax
 /// polynomials of fdlibm's `__kernel_sin`/`__kernel_cos` (Sun Microsystems 1993; error below
 /// 2⁻⁵⁸ on [−π/4, π/4]) and the quadrant's swap and signs. Within about an ulp of libm: the
-/// recurrence and `kinematics` agree to 1e-13 as before.
+/// recurrence and `kinematics` agree to 1e-13 as before. The BEM residual takes its one
+/// `sin_cos` from here too (N = 1: ≈ 40 instructions against ≈ 110 for libm's call).
 #[inline(always)]
-fn sin_cos<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
+pub(crate) fn sin_cos<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
     const PIO2: [f64; 3] = [
         1.570_796_326_734_125_6,
         6.077_100_506_303_966e-11,
