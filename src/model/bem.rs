@@ -124,9 +124,6 @@
 //!   the innermost elements) `acos(e⁻ˣ)` is `π/2` to the last bit, so its `exp` and `acos`
 //!   are skipped (`SATURATED_LOSS_EXPONENT` has the proof); the polar look-up's angle wrap
 //!   skips its `fmod` when the angle is already in range. Both bit-identical.
-//! - **Inlined `sin_cos`.** The residual's `sin_cos` is the wave kinematics' vector one
-//!   (`waves::sin_cos`, within 4e-16 of libm) at one lane, inlined instead of a libm call;
-//!   the root moves by far less than [`PHI_TOLERANCE`].
 //!
 //! Prandtl's `exp`/`acos` are otherwise kept exact. The floor that remains is ≈ 5
 //! evaluations per element, each with one `sin_cos`, one `exp` and one `acos`
@@ -138,7 +135,6 @@ use crate::model::airfoil::{Coefficients, Polar, PolarIndex};
 use crate::model::frame::{Motion, Pose, Vec3, Wrench};
 use crate::model::skew;
 use crate::model::tower_influence::Tower;
-use crate::model::waves;
 use crate::model::wind::{FreeStream, Inflow};
 
 /// One blade element (AeroDyn v14 node: the element's centre).
@@ -458,7 +454,7 @@ impl<'a> Section<'a> {
 
     /// Ning's residual and the inductions at reflected angle `phi_c` (module docs).
     fn induction(&self, phi_c: f64) -> Induction {
-        let ([s], [c]) = waves::sin_cos(&[phi_c]);
+        let (s, c) = phi_c.sin_cos();
         // One reflection of the velocity triangle reverses the lift the momentum balance sees.
         // The polar wraps α, so the unwrapped reflection serves.
         let alpha = self.sign * phi_c + self.phase - self.theta;

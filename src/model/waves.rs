@@ -994,10 +994,9 @@ pub fn uniform_phase(rng: &mut Xoshiro256PlusPlus) -> f64 {
 /// lanes go to libm), then the minimax
 /// polynomials of fdlibm's `__kernel_sin`/`__kernel_cos` (Sun Microsystems 1993; error below
 /// 2⁻⁵⁸ on [−π/4, π/4]) and the quadrant's swap and signs. Within about an ulp of libm: the
-/// recurrence and `kinematics` agree to 1e-13 as before. The BEM residual takes its one
-/// `sin_cos` from here too (N = 1: ≈ 40 instructions against ≈ 110 for libm's call).
+/// recurrence and `kinematics` agree to 1e-13 as before.
 #[inline(always)]
-pub(crate) fn sin_cos<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
+fn sin_cos<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
     const PIO2: [f64; 3] = [
         1.570_796_326_734_125_6,
         6.077_100_506_303_966e-11,
