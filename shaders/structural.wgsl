@@ -29,17 +29,19 @@ fn blade_root_moments(input: BemInput, loads: RotorLoads, specific_force: vec3<f
     );
 }
 
-// Load of the topside on the tower base (`tower_base_loads`), body axes, about the base
-// point: F = F_aero + m (g - a_cg), M = M_aero,b + (r_cg - r_b) x m (g - a_cg) - I alpha
-// - w x I w - w x h - J Omega' x_s.
-fn tower_base_loads(motion: PartMotion) -> Wrench {
-    return load_below(sim.topside, vec3<f32>(0.0, 0.0, sim.tower_base_z), motion);
+// The rigid structure's loads on the tower (`tower_loads`), body axes: the topside's on the
+// tower base (F = F_aero + m (g - a_cg), M = M_aero,b + (r_cg - r_b) x m (g - a_cg) - I alpha
+// - w x I w - w x h - J Omega' x_s) and the nacelle and rotor's on the yaw bearing.
+struct TowerLoads {
+    base: Wrench,
+    yaw_bearing: Wrench,
 }
 
-// Load of the nacelle and rotor on the yaw bearing (`yaw_bearing_loads`), body axes, about
-// the tower top.
-fn yaw_bearing_loads(motion: PartMotion) -> Wrench {
-    return load_below(sim.rna, vec3<f32>(0.0, 0.0, sim.tower_top_z), motion);
+fn tower_loads(motion: PartMotion) -> TowerLoads {
+    return TowerLoads(
+        load_below(sim.topside, vec3<f32>(0.0, 0.0, sim.tower_base_z), motion),
+        load_below(sim.rna, vec3<f32>(0.0, 0.0, sim.tower_top_z), motion),
+    );
 }
 
 // What `load_below` needs of the evaluation: the rotor's wrench about the PRP, the platform's

@@ -25,6 +25,14 @@ fn load(sets: &[&str]) -> Result<Scenario, scenario::error::ScenarioError> {
     scenario::load(&path, &sets)
 }
 
+/// The mean of channel `name` over the second half of a run (after its start-up).
+fn second_half_mean(out: &fowt::cpu::RunOutput, name: &str) -> f64 {
+    let c = out.record.column(name).expect(name);
+    let tail = &c[c.len() / 2..];
+    check::all_finite(name, "tail", tail);
+    tail.iter().sum::<f64>() / tail.len() as f64
+}
+
 fn flexible(extra: &[&str]) -> Scenario {
     let sets: Vec<&str> = ALL_TOWER.iter().chain(extra).copied().collect();
     load(&sets).expect("the flexible scenario loads")
@@ -127,12 +135,7 @@ fn mean_tower_top_deflection_matches_a_static_beam() {
     // tower starts settled, fowt's settle_tower) with the static beam under the same loads.
     let s = flexible(&["simulation.duration=60"]);
     let out = run(&s, &RunOptions::default());
-    let mean = |name: &str| {
-        let c = out.record.column(name).expect(name);
-        let tail = &c[c.len() / 2..];
-        check::all_finite(name, "tail", tail);
-        tail.iter().sum::<f64>() / tail.len() as f64
-    };
+    let mean = |name: &str| second_half_mean(&out, name);
     let (thrust, pitch) = (mean("RtAeroFxh") * 1e3, mean("PtfmPitch").to_radians());
     let g = s.environment.gravity;
     let tower = s.tower.as_ref().expect("flexible");
@@ -288,12 +291,7 @@ fn tower_top_and_base_shear_differ_by_the_tower_weight() {
     // load on the tower, and the accelerations average out over the steady oscillation).
     let s = load(&["simulation.duration=120"]).expect("rigid");
     let out = run(&s, &RunOptions::default());
-    let mean = |name: &str| {
-        let c = out.record.column(name).expect(name);
-        let tail = &c[c.len() / 2..];
-        check::all_finite(name, "tail", tail);
-        tail.iter().sum::<f64>() / tail.len() as f64
-    };
+    let mean = |name: &str| second_half_mean(&out, name);
     let tower_mass = s.topside.mass.mass - s.topside.rna.mass;
     let pitch = mean("PtfmPitch").to_radians();
     let expected = tower_mass * s.environment.gravity * pitch.sin() / 1e3;

@@ -9,11 +9,11 @@
 mod common;
 
 use common::check::{Worst, largest, smallest, zip};
-use common::{RuntimeDir, context, seed};
+use common::{DECOMPOSITIONS, RuntimeDir, context, del_parity, seed};
 use fowt::channels::PLATFORM_DOFS;
 use fowt::cpu::CpuRunner;
 use fowt::ensemble::{self, Realisation};
-use fowt::gpu::simulation::{Decomposition, GpuSettings, Simulator};
+use fowt::gpu::simulation::{GpuSettings, Simulator};
 use fowt::output::{Record, Status};
 use fowt::scenario::{self, Scenario};
 use std::path::Path;
@@ -146,14 +146,7 @@ fn trajectories(sim: &Simulator, seed: u64) {
     // f64 series: the histories lie within 1e-3 of their range of each other, so each cycle's
     // range moves by at most 2e-3 of the largest; 1e-2 leaves a margin for a cycle that the
     // two sides pair differently at a near-tie.
-    let mut worst = Worst::new("60 s DELs, relative (realisation, channel, exponent)");
-    for (g, c) in zip("realisations", &gpu, &cpu) {
-        for (k, (dg, dc)) in zip("fatigue channels", &g.dels, &c.dels).enumerate() {
-            for (m, (a, b)) in zip("Wöhler exponents", dg, dc).enumerate() {
-                worst.compare(*a, *b, b.abs(), (g.index, k, m));
-            }
-        }
-    }
+    let worst = del_parity("60 s", &gpu, &cpu);
     println!("{worst}");
     worst.assert_within(1e-2);
 }
@@ -194,10 +187,7 @@ fn one_step_sixty_second_trajectories_and_dels_match_the_cpu() {
     let seed = seed();
     println!("seed {seed} (FOWT_PARITY_SEED={seed} repeats this run)");
     // Both decompositions of the kernel (src/gpu/simulation.rs), whichever the adapter's default.
-    for d in [
-        Decomposition::Thread { workgroup_size: 8 },
-        Decomposition::Workgroup { lanes: 64 },
-    ] {
+    for d in DECOMPOSITIONS {
         println!("{d}");
         let sim = Simulator::with_decomposition(&ctx, d);
         one_step(&sim, seed);

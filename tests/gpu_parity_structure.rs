@@ -11,11 +11,11 @@
 mod common;
 
 use common::check::{Worst, largest, smallest, zip};
-use common::{RuntimeDir, context, seed};
+use common::{DECOMPOSITIONS, RuntimeDir, context, del_parity, seed};
 use fowt::channels::{PLATFORM_DOFS, TOWER_CHANNELS};
 use fowt::cpu::CpuRunner;
 use fowt::ensemble::{self, Realisation};
-use fowt::gpu::simulation::{Decomposition, Simulator};
+use fowt::gpu::simulation::Simulator;
 use fowt::output::{Record, Status};
 use fowt::scenario::{self, Scenario};
 use std::path::Path;
@@ -95,14 +95,7 @@ fn trajectories(sim: &Simulator, seed: u64) {
     compare_group(&gpu, &cpu, &["GenSpeed"], 1e-3);
     compare_group(&gpu, &cpu, &["LSShftTq"], 1e-3);
     // DELs as tests/gpu_parity_step.rs: 1e-2 relative.
-    let mut worst = Worst::new("30 s DELs, relative (realisation, channel, exponent)");
-    for (g, c) in zip("realisations", &gpu, &cpu) {
-        for (k, (dg, dc)) in zip("fatigue channels", &g.dels, &c.dels).enumerate() {
-            for (m, (a, b)) in zip("Wöhler exponents", dg, dc).enumerate() {
-                worst.compare(*a, *b, b.abs(), (g.index, k, m));
-            }
-        }
-    }
+    let worst = del_parity("30 s", &gpu, &cpu);
     println!("{worst}");
     worst.assert_within(1e-2);
 }
@@ -113,10 +106,7 @@ fn flexible_structure_trajectories_and_dels_match_the_cpu() {
     let Some(ctx) = context() else { return };
     let seed = seed();
     println!("seed {seed} (FOWT_PARITY_SEED={seed} repeats this run)");
-    for d in [
-        Decomposition::Thread { workgroup_size: 8 },
-        Decomposition::Workgroup { lanes: 64 },
-    ] {
+    for d in DECOMPOSITIONS {
         println!("{d}");
         trajectories(&Simulator::with_decomposition(&ctx, d), seed);
     }

@@ -100,8 +100,9 @@ fn channel_values(r: u32, t: u32, x: StateGpu, cmd: Commands, ev: Derivative) ->
         momentum,
         shaft * spin.y,
     );
-    var base = tower_base_loads(part);
-    var yaw_bearing = yaw_bearing_loads(part);
+    let rigid = tower_loads(part);
+    var base = rigid.base;
+    var yaw_bearing = rigid.yaw_bearing;
     if sim.tower.enabled != 0u {
         base = wrench_add(base, tower_base_correction(rot, x.tower, ev.tower_acceleration));
         yaw_bearing = yaw_bearing_load(yaw_bearing, rot, x.tower, ev.tower_acceleration);

@@ -240,15 +240,10 @@ fn push_outputs(
         },
         spin_up: shaft * spin_up,
     };
-    let mut yaw_bearing = structural::yaw_bearing_loads(
-        &sys.topside,
-        &ws.rotor.wrench,
-        &m,
-        (&last.acceleration, &last.angular_acceleration),
-        sys.environment.gravity,
-        &spin,
-    );
-    let mut base = structural::tower_base_loads(
+    let structural::TowerLoads {
+        mut base,
+        mut yaw_bearing,
+    } = structural::tower_loads(
         &sys.topside,
         &ws.rotor.wrench,
         &m,

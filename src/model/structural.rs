@@ -80,50 +80,35 @@ pub struct Spin {
     pub spin_up: Vec3,
 }
 
-/// Load of the topside on the tower base, in the platform's body axes (tower-base frame),
-/// force N and moment N·m about the base point; `accelerations` are the PRP's linear and
-/// angular accelerations (inertial).
-pub fn tower_base_loads(
-    topside: &Topside,
-    aero: &Wrench,
-    motion: &Motion,
-    accelerations: (&Vec3, &Vec3),
-    gravity: f64,
-    spin: &Spin,
-) -> Wrench {
-    let base = Vec3::new(0.0, 0.0, topside.tower_base_z);
-    load_below(
-        &topside.mass,
-        &base,
-        aero,
-        motion,
-        accelerations,
-        gravity,
-        spin,
-    )
+/// The loads of the rigid structure on the tower: the topside's on the tower base and the
+/// nacelle and rotor's on the yaw bearing (ElastoDyn's TwrBs*t and YawBr*p), in the platform's
+/// body axes, forces N and moments N·m about those points.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TowerLoads {
+    /// On the tower base.
+    pub base: Wrench,
+    /// On the yaw bearing (tower top).
+    pub yaw_bearing: Wrench,
 }
 
-/// Load of the nacelle and rotor on the yaw bearing (ElastoDyn's YawBrF*p, YawBrM*p), in the
-/// platform's body axes, force N and moment N·m about the tower top; arguments as
-/// [`tower_base_loads`].
-pub fn yaw_bearing_loads(
+/// [`TowerLoads`] under the rotor's wrench `aero` (about the PRP) at the platform's `motion`;
+/// `accelerations` are the PRP's linear and angular accelerations (inertial).
+pub fn tower_loads(
     topside: &Topside,
     aero: &Wrench,
     motion: &Motion,
     accelerations: (&Vec3, &Vec3),
     gravity: f64,
     spin: &Spin,
-) -> Wrench {
-    let top = Vec3::new(0.0, 0.0, topside.tower_top_z);
-    load_below(
-        &topside.rna,
-        &top,
-        aero,
-        motion,
-        accelerations,
-        gravity,
-        spin,
-    )
+) -> TowerLoads {
+    let on = |part: &MassProperties, z: f64| {
+        let point = Vec3::new(0.0, 0.0, z);
+        load_below(part, &point, aero, motion, accelerations, gravity, spin)
+    };
+    TowerLoads {
+        base: on(&topside.mass, topside.tower_base_z),
+        yaw_bearing: on(&topside.rna, topside.tower_top_z),
+    }
 }
 
 /// Newton–Euler for the rigid `part` (which carries the rotor, its aerodynamic wrench `aero`

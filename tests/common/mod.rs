@@ -67,3 +67,31 @@ pub fn seed() -> u64 {
                 .as_nanos() as u64
         })
 }
+
+/// Both decompositions of the simulation kernel (src/gpu/simulation), as the parity tests
+/// run them whatever the adapter's default: a thread per realisation (8 a workgroup) and a
+/// workgroup of 64 lanes per realisation.
+pub const DECOMPOSITIONS: [fowt::gpu::simulation::Decomposition; 2] = [
+    fowt::gpu::simulation::Decomposition::Thread { workgroup_size: 8 },
+    fowt::gpu::simulation::Decomposition::Workgroup { lanes: 64 },
+];
+
+/// The GPU's damage-equivalent loads (from its turning points) against the CPU's (rainflow
+/// of its f64 series), relative, over every realisation, fatigue channel and Wöhler exponent.
+pub fn del_parity(
+    what: &str,
+    gpu: &[fowt::ensemble::Realisation],
+    cpu: &[fowt::ensemble::Realisation],
+) -> check::Worst<(u64, usize, usize)> {
+    let mut worst = check::Worst::new(format!(
+        "{what} DELs, relative (realisation, channel, exponent)"
+    ));
+    for (g, c) in check::zip("realisations", gpu, cpu) {
+        for (k, (dg, dc)) in check::zip("fatigue channels", &g.dels, &c.dels).enumerate() {
+            for (m, (a, b)) in check::zip("Wöhler exponents", dg, dc).enumerate() {
+                worst.compare(*a, *b, b.abs(), (g.index, k, m));
+            }
+        }
+    }
+    worst
+}
