@@ -18,7 +18,8 @@
 //! ```text
 //! S_a·A + H_a·α + Σ_b M_ab q̈_b = Q_a − Σ_b (C_ab q̇_b + K_ab q_b)
 //! S_a = Σ_p m_p T_a(p),   H_a = Σ_p m_p r_p × T_a(p) + J ω_a,   M_ab = Σ_p m_p T_a·T_b + ω_aᵀ J ω_b
-//! Q_a = F_rotor·T_a(apex) + M_rotor,apex·ω_a + S_a·g_b − Σ_p m_p T_a·(Ω×(Ω×r_p)) − ω_a·(m_shaft)
+//! Q_a = F_rotor·T_a(apex) + M_rotor,apex·ω_a + S_a·g_b − Σ_p m_p T_a·(Ω×(Ω×r_p))
+//!       − ω_a·(Ω × J Ω) − ω_a·m_shaft
 //! ```
 //!
 //! (all in body axes; g_b gravity in body axes; m_shaft the spin-up and gyroscopic moments the
