@@ -382,3 +382,46 @@ fn the_scenario_holds_the_oc3_tower() {
         "{bad}"
     );
 }
+
+#[test]
+fn the_trim_averages_the_tower_dip_over_the_passage() {
+    // The trimmed operating point with the tower's potential flow on (steady 11.4 m/s, shear
+    // 0.14): its aerodynamic thrust and torque, means over `trim::TOWER_AZIMUTHS` azimuths of
+    // a blade passage, against the mean over 120 azimuths (1° steps) of the same rotor at the
+    // same pose, speed and pitch, which resolves the tower dip (≈ 20° wide at the tip).
+    let s = scenario(&["model.aero.tower_potential=true"]);
+    let op = fowt::model::trim::operating_point(&s).expect("trims");
+    let motion = Motion::at_rest(Pose::from_dofs(&op.platform));
+    let inflow = Inflow {
+        hub_speed: s.wind.speed,
+        shear_exponent: s.wind.shear_exponent,
+        hub_height: s.rotor.apex.z,
+    };
+    let n = 120;
+    let (mut thrust, mut torque) = (0.0, 0.0);
+    for k in 0..n {
+        let mut out = RotorLoads::new(&s.rotor);
+        let state = RotorState {
+            azimuth: 2.0 * PI / 3.0 * k as f64 / n as f64,
+            speed: op.rotor_speed,
+            pitch: op.pitch,
+        };
+        rotor_loads(
+            &s.rotor,
+            s.environment.air_density,
+            &inflow,
+            &motion,
+            &state,
+            &mut out,
+        );
+        thrust += out.thrust / n as f64;
+        torque += out.torque / n as f64;
+    }
+    let mut worst = Worst::new("trim vs 1° azimuth mean, relative");
+    worst.compare(op.thrust, thrust, thrust.abs(), "thrust");
+    worst.compare(op.aero_torque, torque, torque.abs(), "torque");
+    println!("{worst}");
+    // 1e-3: four azimuths a passage (the trim's before) miss the dip's mean by 5.6e-3 in
+    // torque; 24 leave 1.1e-5 against 120 (measured).
+    worst.assert_within(1e-3);
+}

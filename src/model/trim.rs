@@ -16,7 +16,8 @@
 //!   sheared wind. Shear and tilt leave a B-per-revolution ripple in the rotor totals (the
 //!   once-per-revolution terms cancel, see [`crate::model::bem::steady`]); every load is
 //!   therefore the mean over [`AZIMUTHS`] azimuths spread evenly over one blade passage
-//!   (2π/B), which cancels the ripple's first three harmonics. At azimuth 0 alone the thrust
+//!   (2π/B), which cancels the ripple's first three harmonics ([`TOWER_AZIMUTHS`] with the
+//!   tower's influence on, whose dip at the tower passage is narrow). At azimuth 0 alone the thrust
 //!   sits at the top of the ripple, 0.1–0.3 % above a run's mean. Each root is
 //!   bracketed by scanning from the reference speed downward (or from the minimum pitch
 //!   upward), which picks the stable root next to the controller's operating range, and
@@ -80,6 +81,23 @@ const MAX_HALVINGS: usize = 12;
 const SPEED_SCAN: usize = 40;
 /// Azimuths per blade passage over which the loads are averaged (module docs).
 pub const AZIMUTHS: usize = 4;
+/// The same with the tower's influence on the blades (`model.aero.tower_potential`,
+/// `tower_shadow`): the deficit at the tower passage spans ≈ 20° of azimuth at the tip and
+/// ≈ 60° at the root (a few tower radii to either side at the rotor's distance upwind), a
+/// dip four points per 120° miss or over-weight (5.6e-3 of the torque at rated); 5° steps
+/// resolve it to 1.1e-5 (tests/tower_influence.rs).
+pub const TOWER_AZIMUTHS: usize = 24;
+
+/// Azimuths per blade passage for `rotor`: [`TOWER_AZIMUTHS`] with the tower's influence on,
+/// else [`AZIMUTHS`].
+pub fn azimuths(rotor: &crate::model::bem::Rotor) -> usize {
+    let models = rotor.tower.models;
+    if models.potential || models.shadow {
+        TOWER_AZIMUTHS
+    } else {
+        AZIMUTHS
+    }
+}
 /// Half-widths of the warm-start brackets around the previous rotor root, in scan steps: a
 /// Newton or difference step moves the root by ≲ 10⁻³ of a step.
 const WARM_WIDTHS: [f64; 3] = [1e-3, 1e-2, 1e-1];
@@ -324,7 +342,7 @@ impl<'a> Trim<'a> {
 
     /// The derivative at rest at `q` with the rotor at `speed` and `pitch`, the generator at
     /// the torque its law demands there, and the rotor's thrust and torque, each the mean over
-    /// [`AZIMUTHS`] azimuths of one blade passage.
+    /// [`azimuths`] azimuths of one blade passage.
     fn derivative(
         &mut self,
         q: &[f64; 6],
@@ -345,8 +363,9 @@ impl<'a> Trim<'a> {
         let mut x = rest_state(q, speed);
         let passage = 2.0 * PI / self.sys.rotor.num_blades as f64;
         let (mut mean, mut thrust, mut torque) = ([0.0; STATE_LEN], 0.0, 0.0);
-        let share = 1.0 / AZIMUTHS as f64;
-        for k in 0..AZIMUTHS {
+        let azimuths = azimuths(&self.sys.rotor);
+        let share = 1.0 / azimuths as f64;
+        for k in 0..azimuths {
             x[AZIMUTH] = passage * k as f64 * share;
             let dx = coupled::derivative(&self.sys, &inputs, 0.0, &x, &mut self.ws)
                 .map_err(|source| TrimError::Loads { dofs: *q, source })?;
