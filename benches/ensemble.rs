@@ -12,9 +12,10 @@
 //! `FOWT_BENCH_BACKENDS=cpu1,cpu,gpu` (default all three) what runs: `gpu` is the adapter's
 //! default decomposition (`Decomposition::for_adapter`), `gpu-thread:8` one invocation per
 //! realisation, 8 per workgroup, `gpu-workgroup:64` a workgroup of 64 lanes per realisation.
-//! `FOWT_BENCH_MODELS=rigid,tower` (default `rigid`) runs each case on the rigid structure
-//! and with the flexible tower (`[model.dofs]` tower modes 1 and 2 fore-aft and side-to-side
-//! on), in one run.
+//! `FOWT_BENCH_MODELS=rigid,tower,field` (default `rigid`) runs each case on the rigid
+//! structure in the hub-point wind, with the flexible tower (`[model.dofs]` tower modes 1 and
+//! 2 fore-aft and side-to-side on), and in the full-field wind (`wind.kind = "field"`, the
+//! default grid; the CPU only: the GPU refuses a field), in one run.
 //! Each case runs once: an ensemble is long enough to average out the machine's noise.
 
 mod common;
@@ -37,7 +38,8 @@ fn env_list(name: &str, default: &str) -> Vec<String> {
         .collect()
 }
 
-/// The load case on `model`'s structure: `rigid`, or `tower` (every tower mode a DOF).
+/// The load case on `model`: `rigid`, `tower` (every tower mode a DOF) or `field` (the
+/// rigid structure in the full-field wind).
 fn load_case(seconds: f64, model: &str) -> Scenario {
     let mut sets = vec![
         format!("simulation.duration={seconds}"),
@@ -54,6 +56,7 @@ fn load_case(seconds: f64, model: &str) -> Scenario {
             ["tower_fa1", "tower_fa2", "tower_ss1", "tower_ss2"]
                 .map(|d| format!("model.dofs.{d}=true")),
         ),
+        "field" => sets.push("wind.kind=field".into()),
         other => panic!("FOWT_BENCH_MODELS: unknown model {other}"),
     }
     scenario::load(Path::new("scenarios/oc3_hywind.toml"), &sets).expect("load case")
@@ -86,7 +89,15 @@ fn main() {
         .collect();
     for model in &models {
         let s = load_case(seconds, model);
-        print_memory(&load_case(600.0, model), model);
+        if model == "field" {
+            // The hub series `describe` reads is the field's statistics' target; the field
+            // itself runs on the CPU alone, so no device memory to count.
+            println!(
+                "the field: wind.kind = \"field\", its default grid, generated per realisation"
+            );
+        } else {
+            print_memory(&load_case(600.0, model), model);
+        }
         println!("case: ({model}) {}", describe(&s));
         for &n in &sizes {
             for backend in &backends {
