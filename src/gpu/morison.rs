@@ -68,23 +68,11 @@ const MAX_LOOP_ITERATIONS: u64 = 65_000;
 /// nothing in f32.
 pub const WAVE_SKIP_TOLERANCE: f64 = 1.0 / 16_777_216.0;
 
-/// The surface scales `Σ ωa`, `Σ ω²a`, `Σ g a` of a sea (velocity, acceleration, pressure).
-fn surface_scales(sea: &Sea) -> [f64; 3] {
-    sea.components.iter().fold([0.0; 3], |[v, a, p], c| {
-        let wa = c.omega * c.amplitude.abs();
-        [
-            v + wa,
-            a + c.omega * wa,
-            p + sea.gravity * c.amplitude.abs(),
-        ]
-    })
-}
-
 /// The device records of `sea`'s components, with time quantum τ = `time_quantum` (s), in
 /// ascending order of skip depth (NaN first): those a point needs are a prefix, so the kernel
 /// stops at the first it may skip (module doc). The order changes only the f32 summation.
 pub fn wave_components(sea: &Sea, time_quantum: f64) -> Vec<WaveComponentGpu> {
-    let scales = surface_scales(sea);
+    let scales = sea.surface_scales();
     let mut out: Vec<WaveComponentGpu> = sea
         .components
         .iter()
@@ -125,16 +113,12 @@ impl WaveComponentGpu {
     }
 }
 
-/// zᵢ = ln(ε/(N rᵢ))/kᵢ, below which component `c`'s terms are skipped (module doc), with
-/// rᵢ = 2 max(vᵢ/Σωa, ωᵢvᵢ/Σω²a, pᵢ/Σga): vᵢ, pᵢ the velocity and pressure amplitudes (with
-/// `e2` = e^{−2kh}). A zero weight gives +∞ (never a term); a NaN (a sea of zero scales)
+/// zᵢ = ln(ε/(N rᵢ))/kᵢ, below which component `c`'s terms are skipped (module doc), rᵢ its
+/// [`Sea::skip_weight`]. A zero weight gives +∞ (never a term); a NaN (a sea of zero scales)
 /// gives NaN, which the kernel's `z < zᵢ` never passes.
-fn skip_depth(sea: &Sea, c: &WaveComponent, e2: f64, [vs, as_, ps]: [f64; 3]) -> f64 {
-    let v = (c.omega * c.amplitude / (1.0 - e2)).abs();
-    let p = (sea.gravity * c.amplitude / (1.0 + e2)).abs();
-    let weight = 2.0 * (v / vs).max(c.omega * v / as_).max(p / ps);
+fn skip_depth(sea: &Sea, c: &WaveComponent, e2: f64, scales: [f64; 3]) -> f64 {
     let budget = WAVE_SKIP_TOLERANCE / sea.components.len() as f64;
-    (budget / weight).ln() / c.k
+    (budget / sea.skip_weight(c, e2, scales)).ln() / c.k
 }
 
 impl MorisonInput {

@@ -626,19 +626,39 @@ struct Scales {
 
 impl Scales {
     fn of(sea: &Sea) -> Self {
-        let (mut velocity, mut acceleration, mut pressure) = (0.0, 0.0, 0.0);
-        for c in &sea.components {
-            let wa = c.omega * c.amplitude.abs();
-            velocity += wa;
-            acceleration += c.omega * wa;
-            pressure += sea.gravity * c.amplitude.abs();
-        }
+        let [velocity, acceleration, pressure] = sea.surface_scales();
         Self {
             velocity,
             acceleration,
             pressure,
             budget: SKIP_TOLERANCE / groups(sea.components.len()) as f64,
         }
+    }
+}
+
+impl Sea {
+    /// The surface scales `Σ ωa`, `Σ ω²a`, `Σ g a` (velocity, acceleration, pressure): the
+    /// largest the sea's kinematics can be anywhere, which a skipped deep term is measured
+    /// against (module docs, "Skipped deep terms"; the GPU's skip depths use the same).
+    pub fn surface_scales(&self) -> [f64; 3] {
+        self.components.iter().fold([0.0; 3], |[v, a, p], c| {
+            let wa = c.omega * c.amplitude.abs();
+            [
+                v + wa,
+                a + c.omega * wa,
+                p + self.gravity * c.amplitude.abs(),
+            ]
+        })
+    }
+
+    /// Component `c`'s weight rᵢ = 2 max(vᵢ/Σωa, ωᵢvᵢ/Σω²a, pᵢ/Σga) against the sea's
+    /// `scales` ([`Sea::surface_scales`]): every term of the component is at most `rᵢ e^{kz}`
+    /// times its surface scale; vᵢ, pᵢ are its velocity and pressure amplitudes with the
+    /// depth factors' denominators, `e2` = e^{−2kh}.
+    pub fn skip_weight(&self, c: &WaveComponent, e2: f64, [vs, as_, ps]: [f64; 3]) -> f64 {
+        let v = (c.omega * c.amplitude / (1.0 - e2)).abs();
+        let p = (self.gravity * c.amplitude / (1.0 + e2)).abs();
+        2.0 * (v / vs).max(c.omega * v / as_).max(p / ps)
     }
 }
 
@@ -763,10 +783,7 @@ impl Terms {
         let e2 = (-2.0 * kh).exp();
         let vel = c.omega * c.amplitude / (1.0 - e2);
         let pressure = sea.gravity * c.amplitude / (1.0 + e2);
-        let weight = 2.0
-            * (vel.abs() / sc.velocity)
-                .max(c.omega * vel.abs() / sc.acceleration)
-                .max(pressure.abs() / sc.pressure);
+        let weight = sea.skip_weight(c, e2, [sc.velocity, sc.acceleration, sc.pressure]);
         Self {
             heading,
             k: c.k,
