@@ -36,6 +36,15 @@ fn pose_of(x: StateGpu) -> PoseInput {
     return PoseInput(vec4<f32>(x.position.xyz, 0.0), vec4<f32>(x.angles.xyz, 0.0));
 }
 
+// The nacelle frame's rotation of `input` (bem_input's), given the platform's `rot`: the
+// platform's own for a rigid tower, without recomputing it from the angles.
+fn nacelle_rotation(input: BemInput, rot: mat3x3<f32>) -> mat3x3<f32> {
+    if sim.tower.enabled == 0u {
+        return rot;
+    }
+    return rotation_matrix(input.pose.rotation.xyz);
+}
+
 // The rotor's input: it moves with the nacelle frame (the platform's, for a rigid tower).
 fn bem_input(x: StateGpu, cmd: Commands, hub_speed: f32) -> BemInput {
     let rotor = RotorStateGpu(x.azimuth, x.speed, cmd.pitch, 0u);
@@ -124,7 +133,7 @@ fn derivative(r: u32, time: Time, t: f32, x: StateGpu, cmd: Commands, parts: Loa
     let shaft_acc = shaft_accelerations(x, ev.rotor.out.torque, cmd.torque);
     ev.rotor_acceleration = shaft_acc.rotor;
     ev.generator_acceleration = shaft_acc.generator;
-    let nacelle_rot = rotation_matrix(input.pose.rotation.xyz);
+    let nacelle_rot = nacelle_rotation(input, rot);
     let shaft = nacelle_rot * shaft_axis();
     let spin = spin_about_shaft(x, shaft_acc);
     var gyroscopic = vec3<f32>(0.0);

@@ -46,7 +46,7 @@ fn channel_values(r: u32, t: u32, x: StateGpu, cmd: Commands, ev: Derivative) ->
     let rot = rotation_matrix(x.angles.xyz);
     let to_body = transpose(rot);
     let input = bem_input(x, cmd, ev.hub_speed);
-    let nacelle_rot = rotation_matrix(input.pose.rotation.xyz);
+    let nacelle_rot = nacelle_rotation(input, rot);
     let shaft = nacelle_rot * shaft_axis();
     let apex = rot * bem.apex.xyz;
     let omega = x.omega.xyz;

@@ -18,7 +18,7 @@ use crate::model::bem::RotorState;
 use crate::model::controller;
 use crate::model::coupled::{self, Inputs, State, System, Workspace};
 use crate::model::divergence;
-use crate::model::frame::Vec3;
+use crate::model::frame::{Pose, Vec3};
 use crate::model::rk4;
 use crate::model::structural::{self, Spin};
 use crate::model::wind::{FreeStream, Wind};
@@ -159,7 +159,7 @@ fn push_outputs(
 ) {
     let d = &sys.drivetrain;
     let m = coupled::motion(x);
-    let nacelle = coupled::nacelle_motion(sys, x);
+    let nacelle = coupled::nacelle_motion(sys, &m, x);
     let r = &m.pose.rotation;
     let shaft = nacelle.pose.rotation * sys.rotor.shaft_axis();
     let apex = r * sys.rotor.apex;
@@ -179,7 +179,7 @@ fn push_outputs(
     let apex_velocity = nacelle.point_velocity(&sys.rotor.apex);
     let relative_wind = match inputs.wind {
         Wind::Hub(_) => Vec3::new(last.inflow_speed, 0.0, 0.0),
-        Wind::Field(_) => disc_average_wind(sys, inputs, t, x),
+        Wind::Field(_) => disc_average_wind(sys, inputs, t, x, &nacelle.pose),
     } - apex_velocity;
     let speed = x[coupled::ROTOR_SPEED];
     let generator_speed = d.gearbox_ratio * coupled::generator_speed(x);
@@ -313,14 +313,13 @@ fn push_outputs(
     }
 }
 
-/// The free stream averaged over every blade element's inertial position at (t, x) (the
-/// rotor on the nacelle, [`coupled::nacelle_motion`]), m/s: the inflow part of AeroDyn's disc
+/// The free stream averaged over every blade element's inertial position at (t, x), the
+/// nacelle frame at `pose` ([`coupled::nacelle_motion`]), m/s: the inflow part of AeroDyn's disc
 /// average behind `RtVAvgxh` (`DiskAvgValues`: the nodes' mean inflow less their mean motion,
 /// here the apex's velocity as for the hub series).
-fn disc_average_wind(sys: &System, inputs: &Inputs, t: f64, x: &State) -> Vec3 {
+fn disc_average_wind(sys: &System, inputs: &Inputs, t: f64, x: &State, pose: &Pose) -> Vec3 {
     let rotor = &sys.rotor;
     let inflow = inputs.wind.inflow_at(t, sys.shear_exponent, rotor.apex.z);
-    let pose = coupled::nacelle_motion(sys, x).pose;
     let mut sum = Vec3::zeros();
     for blade in 0..rotor.num_blades {
         let psi = x[coupled::AZIMUTH] + 2.0 * PI * blade as f64 / rotor.num_blades as f64;

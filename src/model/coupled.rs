@@ -85,16 +85,16 @@ pub fn motion(x: &State) -> Motion {
     }
 }
 
-/// The motion of the nacelle frame in state `x` (the rotor and nacelle move with the
-/// deflected tower top, [`FlexibleTower::nacelle_motion`]); the platform's for a rigid tower.
-pub fn nacelle_motion(sys: &System, x: &State) -> Motion {
-    let m = motion(x);
+/// The motion of the nacelle frame in state `x`, the platform's being `platform` (the rotor
+/// and nacelle move with the deflected tower top, [`FlexibleTower::nacelle_motion`]); the
+/// platform's for a rigid tower.
+pub fn nacelle_motion(sys: &System, platform: &Motion, x: &State) -> Motion {
     match &sys.tower {
         Some(tower) => {
             let (q, rate) = tower_states(x);
-            tower.nacelle_motion(&m, &q, &rate)
+            tower.nacelle_motion(platform, &q, &rate)
         }
-        None => m,
+        None => *platform,
     }
 }
 
@@ -268,7 +268,7 @@ pub fn derivative(
     let r = &pose.rotation;
     let omega = m.angular_velocity;
     let (q, rate) = tower_states(x);
-    let nacelle = nacelle_motion(sys, x);
+    let nacelle = nacelle_motion(sys, &m, x);
     let inflow = inputs
         .wind
         .inflow_at(t, sys.shear_exponent, sys.rotor.apex.z);
@@ -458,9 +458,8 @@ fn flexible_accelerations(
     loads: &crate::model::frame::Wrench,
     modal: &[f64; TOWER_MODES],
 ) -> Option<(Vec3, Vec3, [f64; TOWER_MODES])> {
-    const N: usize = SYSTEM_DOFS;
     let coupling = tower.coupling(rotation);
-    let mut mass = nalgebra::SMatrix::<f64, N, N>::zeros();
+    let mut mass = nalgebra::SMatrix::<f64, SYSTEM_DOFS, SYSTEM_DOFS>::zeros();
     mass.fixed_view_mut::<6, 6>(0, 0).copy_from(platform_mass);
     mass.fixed_view_mut::<6, TOWER_MODES>(0, 6)
         .copy_from(&coupling);
@@ -469,7 +468,10 @@ fn flexible_accelerations(
     mass.fixed_view_mut::<TOWER_MODES, TOWER_MODES>(6, 6)
         .copy_from(&tower.mass);
     let f = loads.to_array();
-    let rhs = nalgebra::SVector::<f64, N>::from_fn(|i, _| if i < 6 { f[i] } else { modal[i - 6] });
+    let rhs =
+        nalgebra::SVector::<f64, SYSTEM_DOFS>::from_fn(
+            |i, _| if i < 6 { f[i] } else { modal[i - 6] },
+        );
     let x = mass.cholesky()?.solve(&rhs);
     Some((
         Vec3::new(x[0], x[1], x[2]),

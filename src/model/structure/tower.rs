@@ -248,12 +248,10 @@ impl FlexibleTower {
 
     /// Tower-top translation and rotation (body axes) of modal coordinates `q`.
     pub fn top_deflection(&self, q: &[f64; TOWER_MODES]) -> (Vec3, Vec3) {
-        (0..TOWER_MODES).fold((Vec3::zeros(), Vec3::zeros()), |(t, w), a| {
-            (
-                t + self.top_translation[a] * q[a],
-                w + self.top_rotation[a] * q[a],
-            )
-        })
+        (
+            modes_sum(&self.top_translation, q),
+            modes_sum(&self.top_rotation, q),
+        )
     }
 
     /// The motion of the nacelle frame, the rigid frame of the deflected tower top: a point
@@ -329,12 +327,10 @@ impl FlexibleTower {
 
     /// `(Σ S_a x_a, Σ H_a x_a)` in body axes for modal values x (deflections or accelerations).
     pub fn moments_of(&self, x: &[f64; TOWER_MODES]) -> (Vec3, Vec3) {
-        (0..TOWER_MODES).fold((Vec3::zeros(), Vec3::zeros()), |(s, h), a| {
-            (
-                s + self.first_moment[a] * x[a],
-                h + self.angular_moment[a] * x[a],
-            )
-        })
+        (
+            modes_sum(&self.first_moment, x),
+            modes_sum(&self.angular_moment, x),
+        )
     }
 
     /// The correction of the rigid topside's tower-base load (body axes, moment about the
@@ -440,13 +436,15 @@ fn modal_correction(
     q: &[f64; TOWER_MODES],
     accel: &[f64; TOWER_MODES],
 ) -> Wrench {
-    let sum = |v: &[Vec3; TOWER_MODES], x: &[f64; TOWER_MODES]| -> Vec3 {
-        (0..TOWER_MODES).map(|a| v[a] * x[a]).sum()
-    };
-    let (s, h) = (sum(first, accel), sum(angular, accel));
+    let (s, h) = (modes_sum(first, accel), modes_sum(angular, accel));
     let gravity = rotation.transpose() * Vec3::new(0.0, 0.0, -g);
     Wrench {
         force: -s,
-        moment: -(h - point.cross(&s)) + sum(first, q).cross(&gravity),
+        moment: -(h - point.cross(&s)) + modes_sum(first, q).cross(&gravity),
     }
+}
+
+/// `Σ_a v_a x_a` over the mode slots (shaders/tower.wgsl `modes_sum`).
+fn modes_sum(v: &[Vec3; TOWER_MODES], x: &[f64; TOWER_MODES]) -> Vec3 {
+    (0..TOWER_MODES).map(|a| v[a] * x[a]).sum()
 }
