@@ -233,7 +233,7 @@ fn fail(s: ptr<function, SimState>, cause: u32, value: f32, step: u32) {
 // Why a new state is not physical any more (src/cpu/mod.rs `absurd`), SIM_CAUSE_NONE if it is.
 fn check_state(s: ptr<function, SimState>, x: StateGpu) {
     let step = (*s).step + 1u;
-    let values = array<f32, STATE_LEN>(
+    let values = array<f32, MECHANICAL_LEN>(
         x.position.x, x.position.y, x.position.z, x.angles.x, x.angles.y, x.angles.z,
         x.velocity.x, x.velocity.y, x.velocity.z, x.omega.x, x.omega.y, x.omega.z,
         x.azimuth, x.speed,
@@ -241,7 +241,7 @@ fn check_state(s: ptr<function, SimState>, x: StateGpu) {
         x.tower_rate.x, x.tower_rate.y, x.tower_rate.z, x.tower_rate.w,
         x.twist, x.twist_rate,
     );
-    for (var i = 0u; i < STATE_LEN; i++) {
+    for (var i = 0u; i < MECHANICAL_LEN; i++) {
         // No isinf/isnan in WGSL, and implementations may fold them away: a finite f32 is
         // at most 3.4e38, and a NaN fails every comparison.
         if !(abs(values[i]) <= 3.4e38) {

@@ -228,6 +228,12 @@ impl RotorData {
         if rotor.num_blades == 0 || rotor.elements.is_empty() {
             return Err(BemError::InvalidRotor("no blades or no elements"));
         }
+        if rotor.dynamic_inflow {
+            // Its states are the CPU's only so far; running without them would be another model.
+            return Err(BemError::InvalidRotor(
+                "model.aero.dynamic_inflow = true runs on the CPU only (the GPU has no filter states yet)",
+            ));
+        }
         if rotor.elements.iter().any(|e| e.polar >= rotor.polars.len()) {
             return Err(BemError::InvalidRotor("an element names a missing polar"));
         }

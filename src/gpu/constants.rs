@@ -6,7 +6,7 @@
 //!
 //! The table holds the status, flag and cause codes of src/gpu/layout.rs, the bind groups and
 //! bindings below, the kernel's channel capacity and the column of every fixed channel
-//! (`CH_<name>`, from [`Fixed`]), the length of the coupled model's state vector, the BEM
+//! (`CH_<name>`, from [`Fixed`]), the number of the coupled model's mechanical states, the BEM
 //! constants of src/model/bem.rs, and the π multiples and unit conversions the kernels use,
 //! in f32.
 //!
@@ -28,7 +28,7 @@ use crate::gpu::layout::{
 use crate::model::bem::{
     AXIAL_INDUCTION_RANGE, PHI_EPSILON, TANGENTIAL_INDUCTION_RANGE, WARM_HALF_WIDTHS,
 };
-use crate::model::coupled::{STATE_LEN, SYSTEM_DOFS};
+use crate::model::coupled::{MECHANICAL_LEN, SYSTEM_DOFS};
 use crate::model::skew::PITT_PETERS;
 use crate::model::tower_influence::{FAR_CLEARANCE, MAX_SHADOW_DEFICIT, NEAR_CLEARANCE};
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI, TAU};
@@ -284,8 +284,9 @@ pub fn table() -> Vec<Constant> {
         // Output channels (src/channels.rs).
         FIXED_CHANNELS,
         MAX_CHANNELS,
-        // The coupled model's state vector and its solved DOFs (src/model/coupled.rs).
-        STATE_LEN,
+        // The coupled model's mechanical states (the GPU's state) and its solved DOFs
+        // (src/model/coupled.rs).
+        MECHANICAL_LEN,
         SYSTEM_DOFS,
         // BEM (src/model/bem.rs).
         PHI_EPSILON,

@@ -67,6 +67,17 @@
 //! convergence; `solve_element_from` says why); the residual reported is the solve's. Where the correction leaves a
 //! unchanged (χ₀ = 0, a = 0) the element's solution is bit-identical to the uncorrected one.
 //!
+//! # Dynamic inflow
+//! With [`Rotor::dynamic_inflow`] the solve above gives the quasi-steady induced velocities
+//! W_qs = (−a V_x, a′ V_y) of the limited inductions (before the skewed-wake correction, as
+//! AeroDyn 15's `SetInputs_For_DBEMT`), reported per element with the disc averages τ₁
+//! needs ([`RotorLoads::disc_axial_induction`], [`RotorLoads::disc_normal_speed`]), and the
+//! loads use the filtered W of [`crate::model::dynamic_inflow`] instead: a = −W_x / V_x,
+//! a′ = W_y / V_y (none where |V| < [`MIN_VELOCITY`]; AeroDyn 15
+//! `calculate_Inductions_from_DBEMT`), then the skewed-wake correction of that a, and φ, α,
+//! c_l, c_d and the loads from the inductions as for the skewed wake below. The filter's
+//! states are the caller's (the coupled model's state vector, [`crate::model::coupled`]).
+//!
 //! # Tower influence
 //! With [`Rotor::tower`]'s models on, each element's undisturbed wind is disturbed by the
 //! tower at the element's position before the element's velocity is subtracted: potential
@@ -132,6 +143,7 @@
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
 use crate::model::airfoil::{Coefficients, Polar, PolarIndex};
+use crate::model::dynamic_inflow::{self, InflowState};
 use crate::model::frame::{Motion, Pose, Vec3, Wrench};
 use crate::model::skew;
 use crate::model::tower_influence::Tower;
@@ -184,6 +196,10 @@ pub struct Rotor {
     /// Pitt–Peters skewed-wake correction of the axial induction (AeroDyn 15 `SkewMod = 2`;
     /// [`crate::model::skew`], module docs "Skewed wake").
     pub skewed_wake: bool,
+    /// Øye's dynamic inflow (AeroDyn 15 `WakeMod = 2`, `DBEMT_Mod = 2`; module docs "Dynamic
+    /// inflow"): the loads use the filtered induced velocities the caller passes to
+    /// [`rotor_loads_with_inflow`].
+    pub dynamic_inflow: bool,
     /// The tower and its influence on the elements' inflow (module docs, "Tower influence").
     pub tower: Tower,
 }
@@ -244,6 +260,12 @@ pub struct ElementSolution {
     /// converged. Where R is steep (φ → 0 with a → 1, a blade in nearly reversed flow) a
     /// converged φ can leave |R| ~ 1e-4; the bracket then shows the convergence.
     pub phi_bracket: f64,
+    /// The solve's limited axial induction, before the skewed-wake correction and the
+    /// dynamic-inflow filter (the one averaged into τ₁).
+    pub quasi_steady_a: f64,
+    /// The quasi-steady induced velocities W_qs = (−a V_x, a′ V_y) of the solve, m/s: the
+    /// dynamic-inflow filter's input.
+    pub quasi_steady_induced: [f64; 2],
 }
 
 /// Aerodynamic loads of the whole rotor.
@@ -263,6 +285,12 @@ pub struct RotorLoads {
     pub ct: f64,
     /// Aerodynamic force and moment on the rotor about the displaced PRP, inertial axes.
     pub wrench: Wrench,
+    /// Mean over the elements of [`ElementSolution::quasi_steady_a`] (AeroDyn 15
+    /// `AxInd_disk`).
+    pub disc_axial_induction: f64,
+    /// Mean over the elements of the uninduced relative wind along the shaft axis x_s, m/s
+    /// (AeroDyn 15 `Un_disk`).
+    pub disc_normal_speed: f64,
     /// Segment index of each of the rotor's polars, built once (module docs, "Speed").
     polar_indices: Vec<PolarIndex>,
     /// Whether `elements` holds a previous solution to warm-start from.
@@ -281,6 +309,8 @@ impl RotorLoads {
             cp: 0.0,
             ct: 0.0,
             wrench: Wrench::zero(),
+            disc_axial_induction: 0.0,
+            disc_normal_speed: 0.0,
             polar_indices: rotor.polars.iter().map(PolarIndex::new).collect(),
             warm: false,
         }
@@ -624,6 +654,7 @@ pub fn solve_element(
         vx,
         vy,
         air_density,
+        filtered: None,
     };
     let lookup = Lookup { polar, index: None };
     solve_element_from(rotor, element, lookup, &inputs, None, None)
@@ -653,12 +684,14 @@ fn rotor_skew(rotor: &Rotor, inflow: &impl FreeStream, motion: &Motion) -> (f64,
     )
 }
 
-/// The arguments of [`solve_element`].
+/// The arguments of [`solve_element`], and the element's dynamic-inflow filter states when
+/// the loads use them (module docs, "Dynamic inflow").
 struct ElementInputs {
     pitch: f64,
     vx: f64,
     vy: f64,
     air_density: f64,
+    filtered: Option<InflowState>,
 }
 
 /// [`solve_element`] with an optional polar index and an optional previous inflow angle
@@ -676,6 +709,7 @@ fn solve_element_from(
         vx,
         vy,
         air_density,
+        filtered,
     } = inputs;
     let theta = element.twist + pitch;
     // The loss factor F at the solved φ, for the skewed-wake correction; 1 without induction
@@ -710,6 +744,8 @@ fn solve_element_from(
     let a_prime = induction
         .a_prime
         .clamp(TANGENTIAL_INDUCTION_RANGE.0, TANGENTIAL_INDUCTION_RANGE.1);
+    let quasi_steady = (a, a_prime);
+    let (a, a_prime) = filtered.map_or(quasi_steady, |w| w.inductions(vx, vy, MIN_VELOCITY));
     let skewed = skew.map_or(a, |skew| {
         skew::skewed_induction(
             a,
@@ -720,18 +756,18 @@ fn solve_element_from(
         )
     });
     // As AeroDyn 15 (`BEMT_CalcOutput`: `ComputePhiFromInductions` after
-    // `ApplySkewedWakeCorrection_AllNodes`), a corrected induction sets φ, α and the polar
-    // coefficients anew; an unchanged one keeps the solve's (and its bits). The new φ is the
-    // root shifted by the change of the velocity triangle's angle, which at the converged root
-    // equals atan2(V_x (1 − a_skew), V_y (1 + a′)) but keeps the root's precision: the
-    // triangle's angle as a function of the root's φ (through a) is steep where a
-    // fixed-point BEM iteration diverges, and would magnify the root's rounding (f32 on the
-    // GPU: rotor totals 10× further from the CPU's).
-    let (a, phi, coef) = if skewed == a {
-        (a, phi, induction.coefficients)
+    // `calculate_Inductions_from_DBEMT` and `ApplySkewedWakeCorrection_AllNodes`), inductions
+    // other than the solve's set φ, α and the polar coefficients anew; unchanged ones keep the
+    // solve's (and its bits). The new φ is the root shifted by the change of the velocity
+    // triangle's angle, which at the converged root equals atan2(V_x (1 − a), V_y (1 + a′))
+    // but keeps the root's precision: the triangle's angle as a function of the root's φ
+    // (through a) is steep where a fixed-point BEM iteration diverges, and would magnify the
+    // root's rounding (f32 on the GPU: rotor totals 10× further from the CPU's).
+    let (a, phi, coef) = if (skewed, a_prime) == quasi_steady {
+        (skewed, phi, induction.coefficients)
     } else {
-        let triangle = |a: f64| (vx * (1.0 - a)).atan2(vy * (1.0 + a_prime));
-        let phi = phi + (triangle(skewed) - triangle(a));
+        let triangle = |a: f64, a_prime: f64| (vx * (1.0 - a)).atan2(vy * (1.0 + a_prime));
+        let phi = phi + (triangle(skewed, a_prime) - triangle(quasi_steady.0, quasi_steady.1));
         (skewed, phi, lookup.coefficients(phi - theta))
     };
     let w = (vx * (1.0 - a)).hypot(vy * (1.0 + a_prime));
@@ -748,6 +784,13 @@ fn solve_element_from(
         relative_speed: w,
         residual: induction.residual,
         phi_bracket,
+        quasi_steady_a: quasi_steady.0,
+        quasi_steady_induced: dynamic_inflow::quasi_steady_induced(
+            quasi_steady.0,
+            quasi_steady.1,
+            vx,
+            vy,
+        ),
     }
 }
 
@@ -828,6 +871,21 @@ pub fn rotor_loads(
     state: &RotorState,
     out: &mut RotorLoads,
 ) {
+    rotor_loads_with_inflow(rotor, air_density, inflow, motion, state, None, out);
+}
+
+/// [`rotor_loads`] with, where `filtered` is given, each element's loads from its
+/// dynamic-inflow filter states (module docs, "Dynamic inflow"), blade-major as
+/// [`RotorLoads::elements`]; `None` gives the quasi-steady loads of [`rotor_loads`].
+pub fn rotor_loads_with_inflow(
+    rotor: &Rotor,
+    air_density: f64,
+    inflow: &impl FreeStream,
+    motion: &Motion,
+    state: &RotorState,
+    filtered: Option<&[InflowState]>,
+    out: &mut RotorLoads,
+) {
     let xs = rotor.shaft_axis();
     let rot = &motion.pose.rotation;
     let to_body = rot.transpose();
@@ -836,6 +894,7 @@ pub fn rotor_loads(
     let skew = rotor.skewed_wake.then(|| rotor_skew(rotor, inflow, motion));
     let (mut force, mut moment) = (Vec3::zeros(), Vec3::zeros());
     let (mut thrust, mut torque) = (0.0, 0.0);
+    let (mut disc_a, mut disc_speed) = (0.0, 0.0);
     for blade in 0..rotor.num_blades {
         let psi = state.azimuth + 2.0 * PI * blade as f64 / rotor.num_blades as f64;
         let axes = rotor.blade_axes(psi);
@@ -852,6 +911,7 @@ pub fn rotor_loads(
                 vx,
                 vy,
                 air_density,
+                filtered: filtered.map(|f| f[blade * n + i]),
             };
             let lookup = Lookup {
                 polar: &rotor.polars[element.polar],
@@ -869,6 +929,8 @@ pub fn rotor_loads(
             moment += p.cross(&f);
             thrust += f.dot(&xs);
             torque += (axes.span * element.r).cross(&f).dot(&xs);
+            disc_a += sol.quasi_steady_a;
+            disc_speed += v_rel.dot(&xs);
             out.elements[blade * n + i] = sol;
         }
     }
@@ -876,6 +938,9 @@ pub fn rotor_loads(
     let dynamic = 0.5 * air_density * PI * rotor.tip_radius.powi(2) * v * v;
     let power = torque * state.speed;
     out.warm = true;
+    let count = out.elements.len().max(1) as f64;
+    out.disc_axial_induction = disc_a / count;
+    out.disc_normal_speed = disc_speed / count;
     out.thrust = thrust;
     out.torque = torque;
     out.power = power;

@@ -1,8 +1,9 @@
 //! The coupled floating wind turbine: the state vector and its time derivative, assembling
 //! every load model at the instantaneous position (model paper §2.7, eq. 29–37).
 //!
-//! State (14 numbers): PRP position (surge, sway, heave), Euler angles (roll, pitch, yaw),
-//! PRP velocity and angular velocity (inertial axes), rotor azimuth and rotor speed. The
+//! State: PRP position (surge, sway, heave), Euler angles (roll, pitch, yaw),
+//! PRP velocity and angular velocity (inertial axes), rotor azimuth and rotor speed, then the
+//! tower's and the drivetrain's states (below) and the dynamic-inflow filter's. The
 //! controller's states (filtered generator speed, pitch integrator, pitch and torque
 //! commands) are discrete: the controller runs once per step and its commands are held over
 //! the RK4 stages, as OpenFAST calls its controller once per step.
@@ -22,10 +23,21 @@
 //! modal coordinates and their rates (zero for the modes switched off); the rotor and nacelle
 //! move with the deflected tower top, and the platform's six equations and the tower's four
 //! are solved together, one 10 × 10 mass matrix per evaluation.
+//!
+//! With dynamic inflow ([`crate::model::dynamic_inflow`], `model.aero.dynamic_inflow`) the
+//! state carries each blade element's four filter states from [`INFLOW`] on: the BEM's loads
+//! use them ([`bem::rotor_loads_with_inflow`]) and their derivative is Øye's filter of the
+//! evaluation's quasi-steady induced velocities, with τ₁ of the evaluation's disc averages.
+//! They sit in the one fixed-size state so that the one RK4 ([`crate::model::rk4::step`],
+//! generic over the array) advances them in the same stages as the mechanics they are
+//! coupled to, and every caller keeps passing one `State`; with the option off they stay
+//! zero and their derivative zero, so the rigid default's only cost is the RK4's
+//! arithmetic on the zero slots (204 of 228 numbers, against a right-hand side of ≈ 12 µs).
 
 use crate::model::Environment;
 use crate::model::bem::{self, Rotor, RotorLoads, RotorState};
 use crate::model::catenary::{self, CatenaryError, Mooring, MooringLoads};
+use crate::model::dynamic_inflow::{self, InflowState, TimeConstants};
 use crate::model::frame::{Motion, Pose, Vec3, Wrench};
 use crate::model::hydrostatics;
 use crate::model::morison::{self, AdditionalLoads, Morison};
@@ -45,8 +57,19 @@ pub const TOWER_RATE: usize = TOWER + TOWER_MODES;
 pub const TWIST: usize = TOWER_RATE + TOWER_MODES;
 /// Index of the twist rate δ̇.
 pub const TWIST_RATE: usize = TWIST + 1;
+/// Number of mechanical states (those above); the GPU's state holds these.
+pub const MECHANICAL_LEN: usize = TWIST_RATE + 1;
+/// Index of the dynamic-inflow filter states ([`InflowState::to_array`], four per blade
+/// element, blade-major as [`RotorLoads::elements`]); zero and constant with
+/// `model.aero.dynamic_inflow` off.
+pub const INFLOW: usize = MECHANICAL_LEN;
+/// Filter states per blade element.
+pub const INFLOW_STATES: usize = 4;
+/// Blade elements the state has filter states for: the NREL 5 MW's 3 × 17 (AeroDyn v14
+/// nodes); a scenario with more and dynamic inflow on is refused when it is built.
+pub const INFLOW_ELEMENTS: usize = 3 * 17;
 /// Number of continuous states.
-pub const STATE_LEN: usize = TWIST_RATE + 1;
+pub const STATE_LEN: usize = INFLOW + INFLOW_STATES * INFLOW_ELEMENTS;
 /// DOFs solved together each evaluation: the platform's six and the tower's modes.
 pub const SYSTEM_DOFS: usize = 6 + TOWER_MODES;
 /// Index of the first Euler angle.
@@ -74,6 +97,18 @@ pub fn tower_states(x: &State) -> ([f64; TOWER_MODES], [f64; TOWER_MODES]) {
         std::array::from_fn(|a| x[TOWER + a]),
         std::array::from_fn(|a| x[TOWER_RATE + a]),
     )
+}
+
+/// The dynamic-inflow filter states of blade element `k` (blade-major) in state `x`.
+pub fn inflow_state(x: &State, k: usize) -> InflowState {
+    let i = INFLOW + INFLOW_STATES * k;
+    InflowState::from_array(&std::array::from_fn(|j| x[i + j]))
+}
+
+/// Sets the dynamic-inflow filter states of blade element `k` in state `x`.
+fn set_inflow_state(x: &mut State, k: usize, s: &InflowState) {
+    let i = INFLOW + INFLOW_STATES * k;
+    x[i..i + INFLOW_STATES].copy_from_slice(&s.to_array());
 }
 
 /// Pose and velocities of a state.
@@ -203,6 +238,8 @@ pub struct Workspace {
     pub warm: Vec<(f64, f64)>,
     /// Accelerations of the latest evaluation.
     pub last: Evaluation,
+    /// The dynamic-inflow filter states of the evaluation (empty with the option off).
+    pub inflow: Vec<InflowState>,
 }
 
 impl Workspace {
@@ -213,6 +250,11 @@ impl Workspace {
             mooring: MooringLoads::new(&sys.mooring),
             warm: vec![(0.0, 0.0); sys.mooring.lines.len()],
             last: Evaluation::default(),
+            inflow: if sys.rotor.dynamic_inflow {
+                vec![InflowState::default(); sys.rotor.num_blades * sys.rotor.elements.len()]
+            } else {
+                Vec::new()
+            },
         }
     }
 }
@@ -277,12 +319,17 @@ pub fn derivative(
         speed: x[ROTOR_SPEED],
         pitch: inputs.pitch,
     };
-    bem::rotor_loads(
+    let dynamic_inflow = sys.rotor.dynamic_inflow;
+    for (k, s) in ws.inflow.iter_mut().enumerate() {
+        *s = inflow_state(x, k);
+    }
+    bem::rotor_loads_with_inflow(
         &sys.rotor,
         sys.environment.air_density,
         &inflow,
         &nacelle,
         &rotor_state,
+        dynamic_inflow.then_some(ws.inflow.as_slice()),
         &mut ws.rotor,
     );
     if sys.tower.is_some() {
@@ -392,7 +439,50 @@ pub fn derivative(
     dx[TWIST_RATE] = rotor_acceleration - generator_acceleration;
     dx[TOWER..TOWER + TOWER_MODES].copy_from_slice(&rate);
     dx[TOWER_RATE..TOWER_RATE + TOWER_MODES].copy_from_slice(&tower_acceleration);
+    if dynamic_inflow {
+        inflow_derivative(&sys.rotor, &ws.rotor, &ws.inflow, &mut dx);
+    }
     Ok(dx)
+}
+
+/// Writes into `dx` the derivative of the dynamic-inflow filter states `states` under the
+/// quasi-steady induced velocities of `loads` ([`InflowState::derivative`]), with τ₁ of the
+/// disc-averaged induction and normal speed and τ₂ at each element's r / R (AeroDyn 15
+/// `DBEMT_Mod = 2`; its `spanRatio` is the local radius over the largest, the same ratio for
+/// a straight coned blade).
+fn inflow_derivative(rotor: &Rotor, loads: &RotorLoads, states: &[InflowState], dx: &mut State) {
+    let tau1 = dynamic_inflow::tau1(
+        rotor.tip_radius,
+        loads.disc_axial_induction,
+        loads.disc_normal_speed,
+    );
+    let n = rotor.elements.len();
+    for (k, (state, element)) in states.iter().zip(&loads.elements).enumerate() {
+        let tau = TimeConstants::new(tau1, rotor.elements[k % n].r / rotor.tip_radius);
+        set_inflow_state(dx, k, &state.derivative(element.quasi_steady_induced, tau));
+    }
+}
+
+/// State `x` with the dynamic-inflow filter at its equilibrium for the quasi-steady BEM at
+/// (t, x): W = W_qs, W_red = (1 − k) W_qs ([`InflowState::steady`], AeroDyn 15
+/// `DBEMT_InitStates`), so that a run in steady conditions starts settled. The quasi-steady
+/// solve does not depend on the filter's states, so one evaluation gives it. `x` unchanged
+/// with the option off.
+pub fn settle_inflow(sys: &System, inputs: &Inputs, t: f64, x: &State) -> Result<State, Failure> {
+    let mut x = *x;
+    if !sys.rotor.dynamic_inflow {
+        return Ok(x);
+    }
+    let mut ws = Workspace::new(sys);
+    derivative(sys, inputs, t, &x, &mut ws)?;
+    for (k, element) in ws.rotor.elements.iter().enumerate() {
+        set_inflow_state(
+            &mut x,
+            k,
+            &InflowState::steady(element.quasi_steady_induced),
+        );
+    }
+    Ok(x)
 }
 
 /// The generator's speed (low-speed side) in state `x`, rad/s: the rotor's less the
@@ -431,7 +521,7 @@ pub fn settle_tower(sys: &System, inputs: &Inputs, t: f64, x: &State) -> Result<
         return Ok(x);
     };
     let mut ws = Workspace::new(sys);
-    x[TOWER_RATE..].fill(0.0);
+    x[TOWER_RATE..INFLOW].fill(0.0);
     for _ in 0..SETTLE_ITERATIONS {
         derivative(sys, inputs, t, &x, &mut ws)?;
         let to_body = motion(&x).pose.rotation.transpose();

@@ -46,6 +46,13 @@ pub fn tau1(tip_radius: f64, disc_axial_induction: f64, disc_normal_speed: f64) 
     (1.1 * tip_radius / ((1.0 - 1.3 * a) * u)).min(MAX_TAU1)
 }
 
+/// The quasi-steady induced velocities W_qs = (−a V_x, a′ V_y) of the inductions `a`,
+/// `a_prime` in the relative wind (`vx`, `vy`), m/s (AeroDyn 15 `SetInputs_For_DBEMT`,
+/// eq. 38 of its DBEMT notes).
+pub fn quasi_steady_induced(a: f64, a_prime: f64, vx: f64, vy: f64) -> [f64; 2] {
+    [-a * vx, a_prime * vy]
+}
+
 /// The two time constants of one element.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TimeConstants {
@@ -95,6 +102,14 @@ impl InflowState {
                 (self.reduced[i] + k * quasi_steady[i] - self.induced[i]) / tau.tau2
             }),
         }
+    }
+
+    /// The inductions (a, a′) = (−W_x / V_x, W_y / V_y) of the filtered W in the relative wind
+    /// (`vx`, `vy`); none along a component below `min_velocity` (AeroDyn 15
+    /// `calculate_Inductions_from_DBEMT`, whose `VelocityIsZero` is the BEM's).
+    pub fn inductions(&self, vx: f64, vy: f64, min_velocity: f64) -> (f64, f64) {
+        let ratio = |w: f64, v: f64| if v.abs() < min_velocity { 0.0 } else { w / v };
+        (-ratio(self.induced[0], vx), ratio(self.induced[1], vy))
     }
 
     /// The states as a flat array (reduced, then induced) for an RK4 state vector.

@@ -10,6 +10,7 @@ use crate::model::Environment;
 use crate::model::bem::Rotor;
 use crate::model::catenary::Mooring;
 use crate::model::controller::ControllerParams;
+use crate::model::coupled;
 use crate::model::morison::{AdditionalLoads, MorisonCoefficients};
 use crate::model::rigid_body::{Drivetrain, MassProperties, Topside};
 use crate::model::spar::Spar;
@@ -181,6 +182,7 @@ pub fn build(
     rotor.drag_in_axial_induction = f.model.aero.drag_in_axial_induction;
     rotor.drag_in_tangential_induction = f.model.aero.drag_in_tangential_induction;
     rotor.skewed_wake = f.model.aero.skewed_wake;
+    rotor.dynamic_inflow = dynamic_inflow(&c, f.model.aero.dynamic_inflow, &rotor)?;
     rotor.tower = data::tower(&c, &f.turbine.masses, &f.model.aero, &turbine_file)?;
     let (structure, topside, drivetrain) =
         mass::structure(&c, &f.turbine, &f.platform.mass, &rotor, &turbine_file)?;
@@ -261,6 +263,25 @@ pub(super) fn simulation(c: &Checker, s: &SimulationFile) -> Result<SimulationSp
         dt,
         output_dt,
     })
+}
+
+/// `model.aero.dynamic_inflow`, checked against the state vector's room for the filter's
+/// states ([`coupled::INFLOW_ELEMENTS`] blade elements).
+fn dynamic_inflow(c: &Checker, on: bool, rotor: &Rotor) -> Result<bool, ScenarioError> {
+    let elements = rotor.num_blades * rotor.elements.len();
+    if on && elements > coupled::INFLOW_ELEMENTS {
+        return c.fail(
+            "model.aero.dynamic_inflow",
+            format!(
+                "the rotor has {elements} blade elements ({} blades × {}); the dynamic \
+                 inflow's states have room for {}",
+                rotor.num_blades,
+                rotor.elements.len(),
+                coupled::INFLOW_ELEMENTS
+            ),
+        );
+    }
+    Ok(on)
 }
 
 fn initial(c: &Checker, i: &InitialFile) -> Result<InitialSpec, ScenarioError> {

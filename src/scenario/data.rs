@@ -128,6 +128,7 @@ pub(super) fn rotor(
         drag_in_axial_induction: false,
         drag_in_tangential_induction: false,
         skewed_wake: false,
+        dynamic_inflow: false,
         tower: Tower::default(),
     })
 }

@@ -254,6 +254,16 @@ pub struct AeroFile {
     /// the OC3 deck's choice). Off by default for now, so that the verified numbers stay.
     #[serde(default)]
     pub skewed_wake: bool,
+    /// Øye's dynamic inflow: the induced velocities of each blade element lag the
+    /// quasi-steady BEM's through Øye's two filters, with τ₁ from the disc-averaged induction
+    /// and normal speed (AeroDyn 15 `WakeMod = 2` with `DBEMT_Mod = 2`;
+    /// [`crate::model::dynamic_inflow`]). The OC3 deck runs the quasi-steady BEM (OpenFAST
+    /// r-test @ 779b704303e1c840a4e441bf83cd0758675148a2,
+    /// `glue-codes/openfast/5MW_OC3Spar_DLL_WTurb_WavesIrr/NRELOffshrBsline5MW_OC3Hywind_AeroDyn15.dat`:
+    /// "1 WakeMod ... {0=none, 1=BEMT, 2=DBEMT, 3=OLAF}", its unused `DBEMT_Mod = 2`), so
+    /// off by default, which also keeps the verified numbers.
+    #[serde(default)]
+    pub dynamic_inflow: bool,
     /// Potential flow around the tower in the blade elements' inflow (AeroDyn 15
     /// `TwrPotent = 1`; [`crate::model::tower_influence`]). The OC3 deck has `TwrPotent = 1`
     /// (OpenFAST r-test @ 779b704303e1c840a4e441bf83cd0758675148a2,
@@ -286,6 +296,7 @@ impl Default for AeroFile {
             drag_in_axial_induction: false,
             drag_in_tangential_induction: false,
             skewed_wake: false,
+            dynamic_inflow: false,
             tower_potential: false,
             tower_shadow: false,
             tower_drag_coefficient: Self::default_tower_drag_coefficient(),
