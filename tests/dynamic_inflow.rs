@@ -7,25 +7,17 @@
 
 mod common;
 
+use common::aero::{Trimmed, aero_only, scenario};
 use common::check::{Worst, largest, zip};
-use std::path::Path;
 
 use fowt::cpu::{RunOptions, run};
 use fowt::model::bem::{RotorLoads, RotorState, rotor_loads};
-use fowt::model::coupled::{self, INFLOW, Inputs, State, System, Workspace};
+use fowt::model::coupled::{self, INFLOW, Workspace};
 use fowt::model::dynamic_inflow::{OYE_COUPLING, TimeConstants, tau1};
 use fowt::model::rk4;
-use fowt::model::trim;
-use fowt::model::waves::Sea;
-use fowt::model::wind::{Inflow, Wind, WindSeries};
+use fowt::model::wind::Inflow;
 use fowt::output::Status;
 use fowt::scenario::Scenario;
-
-fn scenario(overrides: &[&str]) -> Scenario {
-    let overrides: Vec<String> = overrides.iter().map(|o| o.to_string()).collect();
-    fowt::scenario::load(Path::new("scenarios/oc3_hywind.toml"), &overrides)
-        .expect("OC3 scenario loads")
-}
 
 /// A channel of a CPU run of `s`.
 fn channel(s: &Scenario, name: &str) -> Vec<f64> {
@@ -58,12 +50,6 @@ fn a_steady_run_keeps_the_quasi_steady_loads() {
     }
 }
 
-/// The mechanical states held: the derivative with only the filter's states left.
-fn filter_only(mut dx: State) -> State {
-    dx[..INFLOW].fill(0.0);
-    dx
-}
-
 /// The response of Øye's filters to a step of W_qs from `w0` to `w1` at t = 0 from the
 /// equilibrium at `w0` (module docs of src/model/dynamic_inflow.rs):
 /// W_red = (1 − k) (w1 + Δ e^{−t/τ₁}), τ₂ Ẇ = W_red + k w1 − W, W(0) = w0, Δ = w0 − w1:
@@ -79,22 +65,14 @@ fn a_pitch_step_decays_with_oyes_time_constants() {
     // Wind Turbines", §10): the trimmed rotor at 11.4 m/s in uniform wind with the platform,
     // azimuth and rotor speed held (only the filter's states integrated, so each element's
     // W_qs and τ₁ are constant after the step), the pitch raised by 2° at t = 0.
-    let s = scenario(&["model.aero.dynamic_inflow=true", "wind.shear_exponent=0"]);
-    let sys = System::new(&s);
-    let (x0, c) = trim::initial_conditions(&s).expect("trims");
+    let trimmed = Trimmed::new(&["model.aero.dynamic_inflow=true", "wind.shear_exponent=0"]);
+    let (s, sys) = (&trimmed.scenario, &trimmed.system);
+    let (x0, c) = (trimmed.start, trimmed.controller);
     let env = s.environment;
-    let sea = Sea::still(env.water_depth, env.gravity);
-    let wind = Wind::Hub(WindSeries::steady(s.wind.speed));
-    let inputs = |pitch: f64| Inputs {
-        sea: &sea,
-        wind: &wind,
-        generator_torque: c.torque,
-        pitch,
-        rotor_locked: false,
-    };
-    let mut ws = Workspace::new(&sys);
+    let inputs = |pitch: f64| trimmed.inputs(pitch);
+    let mut ws = Workspace::new(sys);
     // The start is the filter's equilibrium: its derivative vanishes but for rounding.
-    let d0 = coupled::derivative(&sys, &inputs(c.pitch), 0.0, &x0, &mut ws).expect("evaluates");
+    let d0 = coupled::derivative(sys, &inputs(c.pitch), 0.0, &x0, &mut ws).expect("evaluates");
     let w_scale = largest(
         "|W_qs| before the step",
         ws.rotor
@@ -115,7 +93,7 @@ fn a_pitch_step_decays_with_oyes_time_constants() {
 
     let pitch = c.pitch + 2f64.to_radians();
     let stepped = inputs(pitch);
-    coupled::derivative(&sys, &stepped, 0.0, &x0, &mut ws).expect("evaluates");
+    coupled::derivative(sys, &stepped, 0.0, &x0, &mut ws).expect("evaluates");
     let after: Vec<[f64; 2]> = ws
         .rotor
         .elements
@@ -171,10 +149,10 @@ fn a_pitch_step_decays_with_oyes_time_constants() {
     for i in 1..=steps {
         let t = (i - 1) as f64 * dt;
         x = rk4::step(&x, t, dt, |t, x| {
-            coupled::derivative(&sys, &stepped, t, x, &mut ws).map(filter_only)
+            coupled::derivative(sys, &stepped, t, x, &mut ws).map(aero_only)
         })
         .expect("steps");
-        coupled::derivative(&sys, &stepped, t + dt, &x, &mut ws).expect("evaluates");
+        coupled::derivative(sys, &stepped, t + dt, &x, &mut ws).expect("evaluates");
         thrust.push((t + dt, ws.rotor.thrust));
         for (k, (b, a)) in zip("elements", &before, &after).enumerate() {
             let tau = TimeConstants::new(t1, s.rotor.elements[k % n].r / s.rotor.tip_radius);

@@ -10,6 +10,7 @@ use std::collections::BTreeMap;
 use std::f64::consts::PI;
 use std::path::Path;
 
+use common::aero::assert_dynamic_stall_loop;
 use common::check::{Worst, largest, smallest};
 use fowt::model::airfoil::Polar;
 use fowt::model::dynamic_inflow::{InflowState, OYE_COUPLING, TimeConstants, tau1};
@@ -408,41 +409,9 @@ fn pitching_through_stall_gives_the_dynamic_stall_loop() {
     // exists, and cap it by the attached-flow lift; they are not a published magnitude.
     let foil = hgm("NACA64_A17");
     let loop_ = pitching(&foil, 12f64.to_radians(), 8f64.to_radians(), 0.1, 4);
-    let static_max = largest(
-        "static C_l over the cycle",
-        loop_.iter().map(|&(a, _)| foil.polar().coefficients(a).cl),
-    );
-    let dynamic_max = largest("dynamic C_l", loop_.iter().map(|&(_, cl)| cl));
-    // C_l at the same α = 16° on the rising and on the falling branch.
-    let branch = |rising: bool| {
-        let pts: Vec<(f64, f64)> = loop_
-            .windows(2)
-            .filter(|w| (w[1].0 > w[0].0) == rising)
-            .map(|w| w[0])
-            .collect();
-        let target = 16f64.to_radians();
-        let i = pts
-            .iter()
-            .enumerate()
-            .min_by(|a, b| (a.1.0 - target).abs().total_cmp(&(b.1.0 - target).abs()))
-            .map(|(i, _)| i)
-            .expect("branch");
-        pts[i].1
-    };
-    let (up, down) = (branch(true), branch(false));
-    println!(
-        "static C_l max {static_max:.3}, dynamic {dynamic_max:.3} (×{:.3}); C_l at 16°: up {up:.3}, down {down:.3}",
-        dynamic_max / static_max
-    );
-    // Dynamic stall: the separation point lags behind α, so the lift overshoots the static
-    // maximum on the upstroke and stays below it on the downstroke (clockwise loop in
-    // (α, C_l)). Measured: 1.692 up, 1.358 down, overshoot ×1.17; the margins 0.1 and ×1.1
-    // are far outside round-off and integration error (dt ≤ T_u/4).
-    assert!(up > down + 0.1, "up {up}, down {down}");
-    assert!(
-        dynamic_max > 1.1 * static_max,
-        "overshoot {dynamic_max} vs {static_max}"
-    );
+    // Measured: 1.692 up, 1.358 down at 16°, overshoot ×1.17; the margins 0.1 and ×1.1 of
+    // the check are far outside round-off and integration error (dt ≤ T_u/4).
+    let dynamic_max = assert_dynamic_stall_loop(&loop_, |a| foil.polar().coefficients(a).cl);
     // Bounded by the attached (inviscid) lift at the top of the cycle plus the added-mass
     // term π T_u ω: the overshoot cannot exceed what fully attached flow would give.
     let ceiling =

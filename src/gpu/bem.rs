@@ -228,10 +228,15 @@ impl RotorData {
         if rotor.num_blades == 0 || rotor.elements.is_empty() {
             return Err(BemError::InvalidRotor("no blades or no elements"));
         }
+        // Their states are the CPU's only so far; running without them would be another model.
         if rotor.dynamic_inflow {
-            // Its states are the CPU's only so far; running without them would be another model.
             return Err(BemError::InvalidRotor(
                 "model.aero.dynamic_inflow = true runs on the CPU only (the GPU has no filter states yet)",
+            ));
+        }
+        if !rotor.unsteady_airfoils.is_empty() {
+            return Err(BemError::InvalidRotor(
+                "model.aero.unsteady_airfoil = true runs on the CPU only (the GPU has no HGM states yet)",
             ));
         }
         if rotor.elements.iter().any(|e| e.polar >= rotor.polars.len()) {

@@ -78,6 +78,14 @@
 //! c_l, c_d and the loads from the inductions as for the skewed wake below. The filter's
 //! states are the caller's (the coupled model's state vector, [`crate::model::coupled`]).
 //!
+//! # Unsteady airfoil
+//! With [`Rotor::unsteady_airfoils`] the element's c_l, c_d after the steps above come from
+//! the HGM dynamic-stall model ([`crate::model::unsteady_airfoil`], AeroDyn 15 `UAMod = 4`)
+//! at the element's four states, with α at the 3/4-chord point and at the aerodynamic centre
+//! both the element's α and U its relative speed W ([`SectionInputs::rigid`]); the induction
+//! solve keeps the static polar, as AeroDyn 15's BEMT (UA enters its outputs only). The
+//! states are the caller's, as the dynamic inflow's.
+//!
 //! # Tower influence
 //! With [`Rotor::tower`]'s models on, each element's undisturbed wind is disturbed by the
 //! tower at the element's position before the element's velocity is subtracted: potential
@@ -147,6 +155,7 @@ use crate::model::dynamic_inflow::{self, InflowState};
 use crate::model::frame::{Motion, Pose, Vec3, Wrench};
 use crate::model::skew;
 use crate::model::tower_influence::Tower;
+use crate::model::unsteady_airfoil::{HgmAirfoil, HgmState, SectionInputs};
 use crate::model::wind::{FreeStream, Inflow};
 
 /// One blade element (AeroDyn v14 node: the element's centre).
@@ -198,8 +207,12 @@ pub struct Rotor {
     pub skewed_wake: bool,
     /// Øye's dynamic inflow (AeroDyn 15 `WakeMod = 2`, `DBEMT_Mod = 2`; module docs "Dynamic
     /// inflow"): the loads use the filtered induced velocities the caller passes to
-    /// [`rotor_loads_with_inflow`].
+    /// [`rotor_loads_with_states`].
     pub dynamic_inflow: bool,
+    /// The HGM unsteady airfoil of each polar ([`Rotor::polars`]' order; `None` for a polar
+    /// without unsteady data, which keeps its static coefficients), empty with the model off
+    /// (AeroDyn 15 `AFAeroMod = 2`; module docs "Unsteady airfoil").
+    pub unsteady_airfoils: Vec<Option<HgmAirfoil>>,
     /// The tower and its influence on the elements' inflow (module docs, "Tower influence").
     pub tower: Tower,
 }
@@ -655,6 +668,7 @@ pub fn solve_element(
         vy,
         air_density,
         filtered: None,
+        airfoil: None,
     };
     let lookup = Lookup { polar, index: None };
     solve_element_from(rotor, element, lookup, &inputs, None, None)
@@ -684,14 +698,16 @@ fn rotor_skew(rotor: &Rotor, inflow: &impl FreeStream, motion: &Motion) -> (f64,
     )
 }
 
-/// The arguments of [`solve_element`], and the element's dynamic-inflow filter states when
-/// the loads use them (module docs, "Dynamic inflow").
-struct ElementInputs {
+/// The arguments of [`solve_element`], and the element's dynamic-inflow filter states and
+/// unsteady airfoil with its states when the loads use them (module docs, "Dynamic inflow",
+/// "Unsteady airfoil").
+struct ElementInputs<'a> {
     pitch: f64,
     vx: f64,
     vy: f64,
     air_density: f64,
     filtered: Option<InflowState>,
+    airfoil: Option<(&'a HgmAirfoil, HgmState)>,
 }
 
 /// [`solve_element`] with an optional polar index and an optional previous inflow angle
@@ -710,6 +726,7 @@ fn solve_element_from(
         vy,
         air_density,
         filtered,
+        airfoil,
     } = inputs;
     let theta = element.twist + pitch;
     // The loss factor F at the solved φ, for the skewed-wake correction; 1 without induction
@@ -772,6 +789,9 @@ fn solve_element_from(
     };
     let w = (vx * (1.0 - a)).hypot(vy * (1.0 + a_prime));
     let alpha = phi - theta;
+    let coef = airfoil.map_or(coef, |(foil, state)| {
+        foil.coefficients(&state, &SectionInputs::rigid(alpha, w, element.chord))
+    });
     let (s, c) = phi.sin_cos();
     let q = 0.5 * air_density * w * w * element.chord;
     ElementSolution {
@@ -871,19 +891,30 @@ pub fn rotor_loads(
     state: &RotorState,
     out: &mut RotorLoads,
 ) {
-    rotor_loads_with_inflow(rotor, air_density, inflow, motion, state, None, out);
+    let none = AeroStates::default();
+    rotor_loads_with_states(rotor, air_density, inflow, motion, state, &none, out);
 }
 
-/// [`rotor_loads`] with, where `filtered` is given, each element's loads from its
-/// dynamic-inflow filter states (module docs, "Dynamic inflow"), blade-major as
-/// [`RotorLoads::elements`]; `None` gives the quasi-steady loads of [`rotor_loads`].
-pub fn rotor_loads_with_inflow(
+/// The aerodynamic states of every element, blade-major as [`RotorLoads::elements`], where
+/// the loads use them.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct AeroStates<'a> {
+    /// The dynamic-inflow filter's (module docs, "Dynamic inflow").
+    pub inflow: Option<&'a [InflowState]>,
+    /// The unsteady airfoil's, for the elements whose polar has an [`HgmAirfoil`] (module
+    /// docs, "Unsteady airfoil").
+    pub airfoil: Option<&'a [HgmState]>,
+}
+
+/// [`rotor_loads`] with each element's loads from its aerodynamic states where `states`
+/// holds them; [`AeroStates::default`] gives the quasi-steady loads of [`rotor_loads`].
+pub fn rotor_loads_with_states(
     rotor: &Rotor,
     air_density: f64,
     inflow: &impl FreeStream,
     motion: &Motion,
     state: &RotorState,
-    filtered: Option<&[InflowState]>,
+    states: &AeroStates,
     out: &mut RotorLoads,
 ) {
     let xs = rotor.shaft_axis();
@@ -911,7 +942,11 @@ pub fn rotor_loads_with_inflow(
                 vx,
                 vy,
                 air_density,
-                filtered: filtered.map(|f| f[blade * n + i]),
+                filtered: states.inflow.map(|f| f[blade * n + i]),
+                airfoil: states.airfoil.and_then(|x| {
+                    let foil = rotor.unsteady_airfoils[element.polar].as_ref()?;
+                    Some((foil, x[blade * n + i]))
+                }),
             };
             let lookup = Lookup {
                 polar: &rotor.polars[element.polar],

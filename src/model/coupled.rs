@@ -3,7 +3,8 @@
 //!
 //! State: PRP position (surge, sway, heave), Euler angles (roll, pitch, yaw),
 //! PRP velocity and angular velocity (inertial axes), rotor azimuth and rotor speed, then the
-//! tower's and the drivetrain's states (below) and the dynamic-inflow filter's. The
+//! tower's and the drivetrain's states (below), the dynamic-inflow filter's and the unsteady
+//! airfoil's. The
 //! controller's states (filtered generator speed, pitch integrator, pitch and torque
 //! commands) are discrete: the controller runs once per step and its commands are held over
 //! the RK4 stages, as OpenFAST calls its controller once per step.
@@ -26,13 +27,16 @@
 //!
 //! With dynamic inflow ([`crate::model::dynamic_inflow`], `model.aero.dynamic_inflow`) the
 //! state carries each blade element's four filter states from [`INFLOW`] on: the BEM's loads
-//! use them ([`bem::rotor_loads_with_inflow`]) and their derivative is Øye's filter of the
+//! use them ([`bem::rotor_loads_with_states`]) and their derivative is Øye's filter of the
 //! evaluation's quasi-steady induced velocities, with τ₁ of the evaluation's disc averages.
-//! They sit in the one fixed-size state so that the one RK4 ([`crate::model::rk4::step`],
+//! With the unsteady airfoil ([`crate::model::unsteady_airfoil`],
+//! `model.aero.unsteady_airfoil`) each element's four HGM states follow from [`AIRFOIL`] on,
+//! the same way: the loads use them and their derivative is HGM's at the element's α and W.
+//! Both sit in the one fixed-size state so that the one RK4 ([`crate::model::rk4::step`],
 //! generic over the array) advances them in the same stages as the mechanics they are
-//! coupled to, and every caller keeps passing one `State`; with the option off they stay
+//! coupled to, and every caller keeps passing one `State`; with the options off they stay
 //! zero and their derivative zero, so the rigid default's only cost is the RK4's
-//! arithmetic on the zero slots (204 of 228 numbers, against a right-hand side of ≈ 12 µs).
+//! arithmetic on the zero slots (408 of 432 numbers, against a right-hand side of ≈ 12 µs).
 
 use crate::model::Environment;
 use crate::model::bem::{self, Rotor, RotorLoads, RotorState};
@@ -45,6 +49,7 @@ use crate::model::rigid_body::{self, Drivetrain, MassProperties, Topside};
 use crate::model::spar::Spar;
 use crate::model::structure::drivetrain::{self, Torsion};
 use crate::model::structure::tower::{FlexibleTower, TOWER_MODES};
+use crate::model::unsteady_airfoil::{HgmState, SectionInputs};
 use crate::model::waves::Sea;
 use crate::model::wind::{FreeStream, Wind};
 use crate::scenario::Scenario;
@@ -63,13 +68,19 @@ pub const MECHANICAL_LEN: usize = TWIST_RATE + 1;
 /// element, blade-major as [`RotorLoads::elements`]); zero and constant with
 /// `model.aero.dynamic_inflow` off.
 pub const INFLOW: usize = MECHANICAL_LEN;
-/// Filter states per blade element.
-pub const INFLOW_STATES: usize = 4;
-/// Blade elements the state has filter states for: the NREL 5 MW's 3 × 17 (AeroDyn v14
-/// nodes); a scenario with more and dynamic inflow on is refused when it is built.
-pub const INFLOW_ELEMENTS: usize = 3 * 17;
+/// States per blade element in each aerodynamic block: [`InflowState::to_array`]'s and
+/// [`HgmState::to_array`]'s four.
+pub const ELEMENT_STATES: usize = 4;
+/// Blade elements the state has aerodynamic states for: the NREL 5 MW's 3 × 17 (AeroDyn v14
+/// nodes); a scenario with more and dynamic inflow or the unsteady airfoil on is refused when
+/// it is built.
+pub const AERO_ELEMENTS: usize = 3 * 17;
+/// Index of the unsteady airfoil's states ([`HgmState::to_array`], four per blade element,
+/// blade-major); zero and constant with `model.aero.unsteady_airfoil` off and for elements
+/// whose polar has no unsteady data.
+pub const AIRFOIL: usize = INFLOW + ELEMENT_STATES * AERO_ELEMENTS;
 /// Number of continuous states.
-pub const STATE_LEN: usize = INFLOW + INFLOW_STATES * INFLOW_ELEMENTS;
+pub const STATE_LEN: usize = AIRFOIL + ELEMENT_STATES * AERO_ELEMENTS;
 /// DOFs solved together each evaluation: the platform's six and the tower's modes.
 pub const SYSTEM_DOFS: usize = 6 + TOWER_MODES;
 /// Index of the first Euler angle.
@@ -99,16 +110,26 @@ pub fn tower_states(x: &State) -> ([f64; TOWER_MODES], [f64; TOWER_MODES]) {
     )
 }
 
-/// The dynamic-inflow filter states of blade element `k` (blade-major) in state `x`.
-pub fn inflow_state(x: &State, k: usize) -> InflowState {
-    let i = INFLOW + INFLOW_STATES * k;
-    InflowState::from_array(&std::array::from_fn(|j| x[i + j]))
+/// The aerodynamic states of blade element `k` (blade-major) in the block of `x` from
+/// `block` ([`INFLOW`] or [`AIRFOIL`]).
+fn element_states(x: &State, block: usize, k: usize) -> [f64; ELEMENT_STATES] {
+    std::array::from_fn(|j| x[block + ELEMENT_STATES * k + j])
 }
 
-/// Sets the dynamic-inflow filter states of blade element `k` in state `x`.
-fn set_inflow_state(x: &mut State, k: usize, s: &InflowState) {
-    let i = INFLOW + INFLOW_STATES * k;
-    x[i..i + INFLOW_STATES].copy_from_slice(&s.to_array());
+/// Sets the aerodynamic states of blade element `k` in the block of `x` from `block`.
+fn set_element_states(x: &mut State, block: usize, k: usize, states: [f64; ELEMENT_STATES]) {
+    let i = block + ELEMENT_STATES * k;
+    x[i..i + ELEMENT_STATES].copy_from_slice(&states);
+}
+
+/// The dynamic-inflow filter states of blade element `k` (blade-major) in state `x`.
+pub fn inflow_state(x: &State, k: usize) -> InflowState {
+    InflowState::from_array(&element_states(x, INFLOW, k))
+}
+
+/// The unsteady airfoil states of blade element `k` (blade-major) in state `x`.
+pub fn airfoil_state(x: &State, k: usize) -> HgmState {
+    HgmState::from_array(&element_states(x, AIRFOIL, k))
 }
 
 /// Pose and velocities of a state.
@@ -240,6 +261,23 @@ pub struct Workspace {
     pub last: Evaluation,
     /// The dynamic-inflow filter states of the evaluation (empty with the option off).
     pub inflow: Vec<InflowState>,
+    /// The unsteady airfoil states of the evaluation (empty with the option off).
+    pub airfoil: Vec<HgmState>,
+}
+
+/// The rotor's blade elements where `on`, else 0: the length of a workspace's aerodynamic
+/// states.
+fn aero_elements(sys: &System, on: bool) -> usize {
+    if on {
+        sys.rotor.num_blades * sys.rotor.elements.len()
+    } else {
+        0
+    }
+}
+
+/// Whether the unsteady airfoil is on.
+fn unsteady_airfoil(sys: &System) -> bool {
+    !sys.rotor.unsteady_airfoils.is_empty()
 }
 
 impl Workspace {
@@ -250,11 +288,8 @@ impl Workspace {
             mooring: MooringLoads::new(&sys.mooring),
             warm: vec![(0.0, 0.0); sys.mooring.lines.len()],
             last: Evaluation::default(),
-            inflow: if sys.rotor.dynamic_inflow {
-                vec![InflowState::default(); sys.rotor.num_blades * sys.rotor.elements.len()]
-            } else {
-                Vec::new()
-            },
+            inflow: vec![InflowState::default(); aero_elements(sys, sys.rotor.dynamic_inflow)],
+            airfoil: vec![HgmState::default(); aero_elements(sys, unsteady_airfoil(sys))],
         }
     }
 }
@@ -319,17 +354,24 @@ pub fn derivative(
         speed: x[ROTOR_SPEED],
         pitch: inputs.pitch,
     };
-    let dynamic_inflow = sys.rotor.dynamic_inflow;
+    let (dynamic_inflow, airfoil) = (sys.rotor.dynamic_inflow, unsteady_airfoil(sys));
     for (k, s) in ws.inflow.iter_mut().enumerate() {
         *s = inflow_state(x, k);
     }
-    bem::rotor_loads_with_inflow(
+    for (k, s) in ws.airfoil.iter_mut().enumerate() {
+        *s = airfoil_state(x, k);
+    }
+    let states = bem::AeroStates {
+        inflow: dynamic_inflow.then_some(ws.inflow.as_slice()),
+        airfoil: airfoil.then_some(ws.airfoil.as_slice()),
+    };
+    bem::rotor_loads_with_states(
         &sys.rotor,
         sys.environment.air_density,
         &inflow,
         &nacelle,
         &rotor_state,
-        dynamic_inflow.then_some(ws.inflow.as_slice()),
+        &states,
         &mut ws.rotor,
     );
     if sys.tower.is_some() {
@@ -442,7 +484,32 @@ pub fn derivative(
     if dynamic_inflow {
         inflow_derivative(&sys.rotor, &ws.rotor, &ws.inflow, &mut dx);
     }
+    if airfoil {
+        airfoil_derivative(&sys.rotor, &ws.rotor, &ws.airfoil, &mut dx);
+    }
     Ok(dx)
+}
+
+/// The HGM section inputs of element `k` (blade-major) of `rotor` in `loads`.
+fn section_inputs(rotor: &Rotor, loads: &RotorLoads, k: usize) -> SectionInputs {
+    let (element, sol) = (
+        &rotor.elements[k % rotor.elements.len()],
+        &loads.elements[k],
+    );
+    SectionInputs::rigid(sol.alpha, sol.relative_speed, element.chord)
+}
+
+/// Writes into `dx` the derivative of the unsteady airfoil states `states` at the elements'
+/// α and W in `loads` ([`crate::model::unsteady_airfoil::HgmAirfoil::derivative`]); zero for
+/// the elements whose polar has no unsteady data.
+fn airfoil_derivative(rotor: &Rotor, loads: &RotorLoads, states: &[HgmState], dx: &mut State) {
+    let n = rotor.elements.len();
+    for (k, state) in states.iter().enumerate() {
+        if let Some(foil) = &rotor.unsteady_airfoils[rotor.elements[k % n].polar] {
+            let inputs = section_inputs(rotor, loads, k);
+            set_element_states(dx, AIRFOIL, k, foil.derivative(state, &inputs).to_array());
+        }
+    }
 }
 
 /// Writes into `dx` the derivative of the dynamic-inflow filter states `states` under the
@@ -459,28 +526,46 @@ fn inflow_derivative(rotor: &Rotor, loads: &RotorLoads, states: &[InflowState], 
     let n = rotor.elements.len();
     for (k, (state, element)) in states.iter().zip(&loads.elements).enumerate() {
         let tau = TimeConstants::new(tau1, rotor.elements[k % n].r / rotor.tip_radius);
-        set_inflow_state(dx, k, &state.derivative(element.quasi_steady_induced, tau));
+        set_element_states(
+            dx,
+            INFLOW,
+            k,
+            state
+                .derivative(element.quasi_steady_induced, tau)
+                .to_array(),
+        );
     }
 }
 
-/// State `x` with the dynamic-inflow filter at its equilibrium for the quasi-steady BEM at
-/// (t, x): W = W_qs, W_red = (1 − k) W_qs ([`InflowState::steady`], AeroDyn 15
-/// `DBEMT_InitStates`), so that a run in steady conditions starts settled. The quasi-steady
-/// solve does not depend on the filter's states, so one evaluation gives it. `x` unchanged
-/// with the option off.
-pub fn settle_inflow(sys: &System, inputs: &Inputs, t: f64, x: &State) -> Result<State, Failure> {
+/// State `x` with the aerodynamic states at their equilibrium at (t, x), so that a run in
+/// steady conditions starts settled: the dynamic-inflow filter at the quasi-steady BEM's
+/// W = W_qs, W_red = (1 − k) W_qs ([`InflowState::steady`], AeroDyn 15 `DBEMT_InitStates`;
+/// the quasi-steady solve does not depend on the filter's states, so one evaluation gives
+/// it), then the unsteady airfoil at its steady state for each element's α and W with that
+/// inflow (`HgmAirfoil::steady_state`, AeroDyn `HGM_Steady`). `x` unchanged with both off.
+pub fn settle_aero(sys: &System, inputs: &Inputs, t: f64, x: &State) -> Result<State, Failure> {
     let mut x = *x;
-    if !sys.rotor.dynamic_inflow {
-        return Ok(x);
-    }
     let mut ws = Workspace::new(sys);
-    derivative(sys, inputs, t, &x, &mut ws)?;
-    for (k, element) in ws.rotor.elements.iter().enumerate() {
-        set_inflow_state(
-            &mut x,
-            k,
-            &InflowState::steady(element.quasi_steady_induced),
-        );
+    if sys.rotor.dynamic_inflow {
+        derivative(sys, inputs, t, &x, &mut ws)?;
+        for (k, element) in ws.rotor.elements.iter().enumerate() {
+            set_element_states(
+                &mut x,
+                INFLOW,
+                k,
+                InflowState::steady(element.quasi_steady_induced).to_array(),
+            );
+        }
+    }
+    if unsteady_airfoil(sys) {
+        derivative(sys, inputs, t, &x, &mut ws)?;
+        let n = sys.rotor.elements.len();
+        for k in 0..ws.rotor.elements.len() {
+            if let Some(foil) = &sys.rotor.unsteady_airfoils[sys.rotor.elements[k % n].polar] {
+                let steady = foil.steady_state(&section_inputs(&sys.rotor, &ws.rotor, k));
+                set_element_states(&mut x, AIRFOIL, k, steady.to_array());
+            }
+        }
     }
     Ok(x)
 }

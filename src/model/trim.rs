@@ -241,9 +241,9 @@ pub fn operating_point(s: &Scenario) -> Result<OperatingPoint, TrimError> {
 /// `initial.pitch`); `trim` is [`operating_point`].
 ///
 /// A flexible tower starts deflected statically under the loads of that state in the mean
-/// wind and still water ([`coupled::settle_tower`]); dynamic inflow starts at the filter's
-/// equilibrium for the quasi-steady BEM there ([`coupled::settle_inflow`], before and after
-/// the tower's deflection, which moves the elements).
+/// wind and still water ([`coupled::settle_tower`]); the aerodynamic states (dynamic inflow,
+/// unsteady airfoil) start at their equilibrium there ([`coupled::settle_aero`], before and
+/// after the tower's deflection, which moves the elements).
 pub fn initial_conditions(s: &Scenario) -> Result<(State, ControllerState), TrimError> {
     let (x, c) = match s.initial.mode {
         InitialMode::Given => {
@@ -259,7 +259,8 @@ pub fn initial_conditions(s: &Scenario) -> Result<(State, ControllerState), Trim
         // At rest in the drivetrain the shaft carries the generator's torque: K δ = N T_gen.
         x[coupled::TWIST] = s.drivetrain.gearbox_ratio * c.torque / k.spring;
     }
-    if s.tower.is_none() && !s.rotor.dynamic_inflow {
+    let aero = s.rotor.dynamic_inflow || !s.rotor.unsteady_airfoils.is_empty();
+    if s.tower.is_none() && !aero {
         return Ok((x, c));
     }
     let sys = System::new(s);
@@ -280,9 +281,9 @@ pub fn initial_conditions(s: &Scenario) -> Result<(State, ControllerState), Trim
         dofs: coupled::dofs(&x),
         source,
     };
-    let settled = coupled::settle_inflow(&sys, &inputs, 0.0, &x).map_err(loads)?;
+    let settled = coupled::settle_aero(&sys, &inputs, 0.0, &x).map_err(loads)?;
     let settled = coupled::settle_tower(&sys, &inputs, 0.0, &settled).map_err(loads)?;
-    let settled = coupled::settle_inflow(&sys, &inputs, 0.0, &settled).map_err(loads)?;
+    let settled = coupled::settle_aero(&sys, &inputs, 0.0, &settled).map_err(loads)?;
     Ok((settled, c))
 }
 
@@ -323,8 +324,9 @@ impl<'a> Trim<'a> {
         // The platform's equilibrium is the rigid model's: the tower's deflection moves the
         // centre of mass by centimetres, and the tower is settled after
         // ([`initial_conditions`]); the drivetrain's steady twist does not change the rotor's
-        // balance of torques. The operating point is the quasi-steady BEM's: dynamic inflow
-        // filters the induction towards it, and its states start settled there
+        // balance of torques. The operating point is the quasi-steady BEM's with the static
+        // polars: dynamic inflow filters the induction towards it, the unsteady airfoil's
+        // steady state is the static polar, and their states start settled there
         // ([`initial_conditions`]).
         let mut sys = System {
             tower: None,
@@ -332,6 +334,7 @@ impl<'a> Trim<'a> {
             ..System::new(s)
         };
         sys.rotor.dynamic_inflow = false;
+        sys.rotor.unsteady_airfoils.clear();
         let env = &s.environment;
         Self {
             s,

@@ -156,6 +156,20 @@ pub struct SectionInputs {
 }
 
 impl SectionInputs {
+    /// A rigid blade's section at angle of attack `alpha` (rad) in relative speed `speed`
+    /// (m/s): α at the 3/4-chord point and at the aerodynamic centre are the element's, with
+    /// no pitch rate (the blades do not twist, and the collective pitch is held over each
+    /// step as the controller's command).
+    pub fn rigid(alpha: f64, speed: f64, chord: f64) -> Self {
+        Self {
+            alpha_34: alpha,
+            alpha_ac: alpha,
+            speed,
+            pitch_rate: 0.0,
+            chord,
+        }
+    }
+
     /// T_u = c / (2U), limited as AeroDyn.
     fn tu(&self) -> f64 {
         (self.chord / (2.0 * self.speed.max(MIN_SPEED))).clamp(TU_RANGE.0, TU_RANGE.1)

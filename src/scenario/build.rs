@@ -1,6 +1,9 @@
 //! Step 4 of reading a scenario: range and consistency checks, and the conversion of the file
 //! format ([`super::schema`]) into model parameters in SI units and radians.
 
+use std::collections::BTreeMap;
+use std::path::Path;
+
 use super::checks::Checker;
 use super::error::ScenarioError;
 use super::schema::*;
@@ -16,6 +19,7 @@ use crate::model::rigid_body::{Drivetrain, MassProperties, Topside};
 use crate::model::spar::Spar;
 use crate::model::structure::drivetrain::Torsion;
 use crate::model::structure::tower::FlexibleTower;
+use crate::model::unsteady_airfoil::{HgmAirfoil, UnsteadyCoefficients};
 use crate::model::waves::{Current, CurrentProfile};
 use crate::scenario::study::Study;
 
@@ -182,7 +186,11 @@ pub fn build(
     rotor.drag_in_axial_induction = f.model.aero.drag_in_axial_induction;
     rotor.drag_in_tangential_induction = f.model.aero.drag_in_tangential_induction;
     rotor.skewed_wake = f.model.aero.skewed_wake;
-    rotor.dynamic_inflow = dynamic_inflow(&c, f.model.aero.dynamic_inflow, &rotor)?;
+    rotor.dynamic_inflow = f.model.aero.dynamic_inflow;
+    if f.model.aero.unsteady_airfoil {
+        rotor.unsteady_airfoils = unsteady_airfoils(&c, &rotor, &turbine_file)?;
+    }
+    aero_states_fit(&c, &f.model.aero, &rotor)?;
     rotor.tower = data::tower(&c, &f.turbine.masses, &f.model.aero, &turbine_file)?;
     let (structure, topside, drivetrain) =
         mass::structure(&c, &f.turbine, &f.platform.mass, &rotor, &turbine_file)?;
@@ -265,23 +273,65 @@ pub(super) fn simulation(c: &Checker, s: &SimulationFile) -> Result<SimulationSp
     })
 }
 
-/// `model.aero.dynamic_inflow`, checked against the state vector's room for the filter's
-/// states ([`coupled::INFLOW_ELEMENTS`] blade elements).
-fn dynamic_inflow(c: &Checker, on: bool, rotor: &Rotor) -> Result<bool, ScenarioError> {
+/// The state vector's room for the aerodynamic states ([`coupled::AERO_ELEMENTS`] blade
+/// elements) against the rotor's elements, for each of `model.aero`'s options that has them.
+fn aero_states_fit(c: &Checker, aero: &AeroFile, rotor: &Rotor) -> Result<(), ScenarioError> {
     let elements = rotor.num_blades * rotor.elements.len();
-    if on && elements > coupled::INFLOW_ELEMENTS {
-        return c.fail(
-            "model.aero.dynamic_inflow",
+    let options = [
+        ("model.aero.dynamic_inflow", aero.dynamic_inflow),
+        ("model.aero.unsteady_airfoil", aero.unsteady_airfoil),
+    ];
+    match options.iter().find(|(_, on)| *on) {
+        Some((field, _)) if elements > coupled::AERO_ELEMENTS => c.fail(
+            field,
             format!(
-                "the rotor has {elements} blade elements ({} blades × {}); the dynamic \
-                 inflow's states have room for {}",
+                "the rotor has {elements} blade elements ({} blades × {}); the state has \
+                 room for the aerodynamic states of {}",
                 rotor.num_blades,
                 rotor.elements.len(),
-                coupled::INFLOW_ELEMENTS
+                coupled::AERO_ELEMENTS
             ),
-        );
+        ),
+        _ => Ok(()),
     }
-    Ok(on)
+}
+
+/// The unsteady coefficients file beside the turbine file (`model.aero.unsteady_airfoil`).
+const UNSTEADY_AIRFOIL_FILE: &str = "airfoils_unsteady.toml";
+
+/// The HGM airfoil of each of the rotor's polars from [`UNSTEADY_AIRFOIL_FILE`] (a table per
+/// polar name; `None` for a polar the file has no table for).
+fn unsteady_airfoils(
+    c: &Checker,
+    rotor: &Rotor,
+    turbine_file: &Path,
+) -> Result<Vec<Option<HgmAirfoil>>, ScenarioError> {
+    let path = turbine_file
+        .parent()
+        .unwrap_or(Path::new("."))
+        .join(UNSTEADY_AIRFOIL_FILE);
+    let field = "model.aero.unsteady_airfoil";
+    let text = std::fs::read_to_string(&path).or_else(|e| {
+        c.fail(
+            field,
+            format!("needs the unsteady coefficients {}: {e}", path.display()),
+        )
+    })?;
+    let table: BTreeMap<String, UnsteadyCoefficients> = toml::from_str(&text)
+        .map_err(|e| ScenarioError::field(&path, field, format!("syntax error: {e}")))?;
+    rotor
+        .polars
+        .iter()
+        .map(|polar| {
+            table
+                .get(&polar.name)
+                .map(|coefficients| {
+                    HgmAirfoil::new(polar, *coefficients)
+                        .map_err(|e| ScenarioError::field(&path, &polar.name, e))
+                })
+                .transpose()
+        })
+        .collect()
 }
 
 fn initial(c: &Checker, i: &InitialFile) -> Result<InitialSpec, ScenarioError> {

@@ -129,6 +129,7 @@ pub(super) fn rotor(
         drag_in_tangential_induction: false,
         skewed_wake: false,
         dynamic_inflow: false,
+        unsteady_airfoils: Vec::new(),
         tower: Tower::default(),
     })
 }

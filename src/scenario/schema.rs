@@ -264,6 +264,14 @@ pub struct AeroFile {
     /// off by default, which also keeps the verified numbers.
     #[serde(default)]
     pub dynamic_inflow: bool,
+    /// The HGM dynamic-stall model on each blade element (AeroDyn 15 `AFAeroMod = 2` with
+    /// `UAMod = 4`; [`crate::model::unsteady_airfoil`] says why this variant), its unsteady
+    /// coefficients read from `airfoils_unsteady.toml` beside the turbine file, one table
+    /// per polar (a polar without one keeps its static coefficients). The OC3 deck has
+    /// `AFAeroMod = 2` with `UAMod = 3` (Minnema/Pierce, discrete-time; same r-test file:
+    /// "2 AFAeroMod", "3 UAMod"); off by default for now, so that the verified numbers stay.
+    #[serde(default)]
+    pub unsteady_airfoil: bool,
     /// Potential flow around the tower in the blade elements' inflow (AeroDyn 15
     /// `TwrPotent = 1`; [`crate::model::tower_influence`]). The OC3 deck has `TwrPotent = 1`
     /// (OpenFAST r-test @ 779b704303e1c840a4e441bf83cd0758675148a2,
@@ -297,6 +305,7 @@ impl Default for AeroFile {
             drag_in_tangential_induction: false,
             skewed_wake: false,
             dynamic_inflow: false,
+            unsteady_airfoil: false,
             tower_potential: false,
             tower_shadow: false,
             tower_drag_coefficient: Self::default_tower_drag_coefficient(),

@@ -5,6 +5,7 @@
 //! seed. Cargo builds each file directly in tests/ as a test crate and this folder's mod.rs
 //! only where a test names it with `mod common;`, so it is no test target of its own.
 
+pub mod aero;
 pub mod check;
 
 use fowt::gpu::{AdapterChoice, GpuContext};
