@@ -6,6 +6,7 @@
 
 use crate::cpu::CpuRunner;
 use crate::ensemble::Runner;
+use crate::gpu::bem;
 use crate::gpu::context::{AdapterChoice, GpuContext, GpuError};
 use crate::gpu::simulation::{Decomposition, Simulator};
 use crate::scenario::Scenario;
@@ -57,15 +58,17 @@ pub struct Opened {
 }
 
 /// Opens the runner of `choice` for `scenario`: `gpu` fails with the adapter's error or the
-/// scenario's reason the GPU cannot run it ([`gpu_refusal`]), `auto` falls back to the CPU
-/// and names the reason.
+/// scenario's reason the GPU cannot run it ([`gpu_refusal`], [`bem::gpu_refusal`]), `auto`
+/// falls back to the CPU and names the reason.
 pub fn open(choice: &Choice, scenario: &Scenario) -> Result<Opened, GpuError> {
     let threads = rayon::current_num_threads();
     let cpu = |why: String| Opened {
         runner: Box::new(CpuRunner),
         description: format!("{why}running on the CPU with {threads} threads"),
     };
-    match (choice.backend, gpu_refusal(scenario)) {
+    let refusal =
+        gpu_refusal(scenario).or_else(|| bem::gpu_refusal(&scenario.rotor).map(String::from));
+    match (choice.backend, refusal) {
         (Backend::Cpu, _) => Ok(cpu("backend cpu: ".into())),
         (Backend::Gpu, Some(why)) => Err(GpuError::Model(why)),
         (Backend::Auto, Some(why)) => Ok(cpu(format!("backend auto: {why}; "))),

@@ -222,22 +222,30 @@ pub struct RotorData {
     tower: wgpu::Buffer,
 }
 
+/// Why the GPU cannot run `rotor`'s aerodynamics, if it cannot: the options whose states
+/// are the CPU's only so far (running without them would be another model).
+pub fn gpu_refusal(rotor: &Rotor) -> Option<&'static str> {
+    if rotor.dynamic_inflow {
+        Some(
+            "model.aero.dynamic_inflow = true runs on the CPU only (the GPU has no filter states yet)",
+        )
+    } else if !rotor.unsteady_airfoils.is_empty() {
+        Some(
+            "model.aero.unsteady_airfoil = true runs on the CPU only (the GPU has no HGM states yet)",
+        )
+    } else {
+        None
+    }
+}
+
 impl RotorData {
     /// Uploads `rotor` in air of density `air_density`.
     pub fn new(ctx: &GpuContext, rotor: &Rotor, air_density: f64) -> Result<Self, BemError> {
         if rotor.num_blades == 0 || rotor.elements.is_empty() {
             return Err(BemError::InvalidRotor("no blades or no elements"));
         }
-        // Their states are the CPU's only so far; running without them would be another model.
-        if rotor.dynamic_inflow {
-            return Err(BemError::InvalidRotor(
-                "model.aero.dynamic_inflow = true runs on the CPU only (the GPU has no filter states yet)",
-            ));
-        }
-        if !rotor.unsteady_airfoils.is_empty() {
-            return Err(BemError::InvalidRotor(
-                "model.aero.unsteady_airfoil = true runs on the CPU only (the GPU has no HGM states yet)",
-            ));
+        if let Some(why) = gpu_refusal(rotor) {
+            return Err(BemError::InvalidRotor(why));
         }
         if rotor.elements.iter().any(|e| e.polar >= rotor.polars.len()) {
             return Err(BemError::InvalidRotor("an element names a missing polar"));
