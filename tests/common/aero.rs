@@ -98,3 +98,24 @@ pub fn assert_dynamic_stall_loop(cycle: &[(f64, f64)], static_cl: impl Fn(f64) -
     );
     dynamic_max
 }
+
+/// The GPU runner refuses a scenario with `option` on, naming it, and `backend auto` runs it
+/// on the CPU: its states are the CPU's only so far.
+pub fn assert_cpu_only(option: &str) {
+    use fowt::backend::{self, Backend, Choice};
+    let s = scenario(&[&format!("{option}=true")]);
+    let choice = |backend| Choice {
+        backend,
+        ..Choice::default()
+    };
+    let refused = backend::open(&choice(Backend::Gpu), &s)
+        .err()
+        .expect("gpu refuses");
+    assert!(refused.to_string().contains(option), "{refused}");
+    let auto = backend::open(&choice(Backend::Auto), &s).expect("auto opens");
+    assert!(
+        auto.description.contains(option) && auto.description.contains("on the CPU"),
+        "{}",
+        auto.description
+    );
+}
