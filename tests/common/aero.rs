@@ -104,15 +104,18 @@ pub fn assert_dynamic_stall_loop(cycle: &[(f64, f64)], static_cl: impl Fn(f64) -
 pub fn assert_cpu_only(option: &str) {
     use fowt::backend::{self, Backend, Choice};
     let s = scenario(&[&format!("{option}=true")]);
-    let choice = |backend| Choice {
-        backend,
-        ..Choice::default()
+    let opened = |backend| {
+        backend::open(
+            &Choice {
+                backend,
+                ..Choice::default()
+            },
+            &s,
+        )
     };
-    let refused = backend::open(&choice(Backend::Gpu), &s)
-        .err()
-        .expect("gpu refuses");
+    let refused = opened(Backend::Gpu).err().expect("gpu refuses");
     assert!(refused.to_string().contains(option), "{refused}");
-    let auto = backend::open(&choice(Backend::Auto), &s).expect("auto opens");
+    let auto = opened(Backend::Auto).expect("auto opens");
     assert!(
         auto.description.contains(option) && auto.description.contains("on the CPU"),
         "{}",
