@@ -197,5 +197,5 @@ fn a_pitch_step_decays_with_oyes_time_constants() {
 
 #[test]
 fn the_gpu_refuses_dynamic_inflow() {
-    assert_cpu_only("model.aero.dynamic_inflow");
+    assert_cpu_only("model.aero.dynamic_inflow", &[]);
 }

@@ -10,6 +10,7 @@ mod common;
 use common::aero::{Trimmed, aero_only, assert_cpu_only, assert_dynamic_stall_loop, scenario};
 use common::check::{Worst, largest, zip};
 use std::f64::consts::PI;
+use std::path::Path;
 
 use fowt::cpu::{RunOptions, run};
 use fowt::model::bem::{ElementSolution, RotorLoads, RotorState, rotor_loads};
@@ -199,5 +200,22 @@ fn a_pitching_blade_traces_the_dynamic_stall_loop() {
 
 #[test]
 fn the_gpu_refuses_the_unsteady_airfoil() {
-    assert_cpu_only("model.aero.unsteady_airfoil");
+    assert_cpu_only("model.aero.unsteady_airfoil", &[DT]);
+}
+
+#[test]
+fn a_step_too_long_for_the_hgm_states_is_refused() {
+    // The default dt = 0.05 s: the tip's HGM states (T_p T_u ≈ 0.015 s) make RK4 diverge
+    // within 20 s (measured: the platform rolls past 60° at 18.3 s); the build refuses it by
+    // name with the largest stable step, and the OC3 deck's 0.0125 s passes.
+    let overrides = ["model.aero.unsteady_airfoil=true".to_string()];
+    let refused = fowt::scenario::load(Path::new("scenarios/oc3_hywind.toml"), &overrides)
+        .expect_err("dt = 0.05 s refused")
+        .to_string();
+    println!("{refused}");
+    assert!(
+        refused.contains("simulation.dt") && refused.contains("unsteady_airfoil"),
+        "{refused}"
+    );
+    scenario(&[DT, "model.aero.unsteady_airfoil=true"]);
 }

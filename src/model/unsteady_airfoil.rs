@@ -251,6 +251,15 @@ impl HgmAirfoil {
         (f.clamp(0.0, 1.0), sep)
     }
 
+    /// The largest decay rate of the four states of a section of chord `chord` (m) in
+    /// relative speed `speed` (m/s), 1/s: max(b₁, b₂, 1/T_p, 1/T_f) / T_u (module doc), the
+    /// rate that bounds an explicit integrator's step.
+    pub fn fastest_rate(&self, chord: f64, speed: f64) -> f64 {
+        let c = &self.coefficients;
+        let tu = SectionInputs::rigid(0.0, speed, chord).tu();
+        c.b1.max(c.b2).max(1.0 / c.t_p).max(1.0 / c.t_f0) / tu
+    }
+
     /// The equilibrium for constant inputs (AeroDyn `HGM_Steady`).
     pub fn steady_state(&self, inputs: &SectionInputs) -> HgmState {
         let c = &self.coefficients;

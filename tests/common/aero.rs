@@ -99,11 +99,12 @@ pub fn assert_dynamic_stall_loop(cycle: &[(f64, f64)], static_cl: impl Fn(f64) -
     dynamic_max
 }
 
-/// The GPU runner refuses a scenario with `option` on, naming it, and `backend auto` runs it
-/// on the CPU: its states are the CPU's only so far.
-pub fn assert_cpu_only(option: &str) {
+/// The GPU runner refuses a scenario with `option` on (and the `also` overrides), naming it,
+/// and `backend auto` runs it on the CPU: its states are the CPU's only so far.
+pub fn assert_cpu_only(option: &str, also: &[&str]) {
     use fowt::backend::{self, Backend, Choice};
-    let s = scenario(&[&format!("{option}=true")]);
+    let on = format!("{option}=true");
+    let s = scenario(&[&[on.as_str()], also].concat());
     let opened = |backend| {
         backend::open(
             &Choice {
