@@ -36,7 +36,8 @@
 //! generic over the array) advances them in the same stages as the mechanics they are
 //! coupled to, and every caller keeps passing one `State`; with the options off they stay
 //! zero and their derivative zero, so the rigid default's only cost is the RK4's
-//! arithmetic on the zero slots (408 of 432 numbers, against a right-hand side of ≈ 12 µs).
+//! arithmetic on the zero slots (408 of 432 numbers; measured ≈ 2 % more CPU time on the
+//! 600 s design case, 2.01 s against 1.97 s, outputs bit-identical).
 
 use crate::model::Environment;
 use crate::model::bem::{self, Rotor, RotorLoads, RotorState};
