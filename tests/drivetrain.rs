@@ -79,6 +79,30 @@ fn free_torsion_oscillates_at_the_two_inertia_frequency() {
 }
 
 #[test]
+fn the_start_is_twisted_under_the_flexible_tower_too() {
+    // The tower's static settling zeroes the tower's modal rates only: the shaft's twist at
+    // rest, K δ = N T_gen (ElastoDyn DrTr), must survive it (it was once wiped with them).
+    let s = load(&[
+        "initial.mode=trim",
+        "model.dofs.drivetrain=true",
+        "model.dofs.tower_fa1=true",
+    ]);
+    let (x, c) = fowt::model::trim::initial_conditions(&s).expect("trim");
+    let k = s.torsion.as_ref().expect("torsion on").spring;
+    let expected = s.drivetrain.gearbox_ratio * c.torque / k;
+    assert!(
+        expected > 1e-4,
+        "the trim has the generator loaded: {expected}"
+    );
+    // 1e-12: the same product, assigned once and left alone by the settling.
+    assert!(
+        (x[TWIST] - expected).abs() <= 1e-12 * expected,
+        "twist {} against N T/K {expected}",
+        x[TWIST]
+    );
+}
+
+#[test]
 fn the_torsion_keeps_the_steady_operating_point() {
     // Steady rated wind: the shaft carries the generator's torque (K δ = N T_gen, the start
     // the trim gives it), so the rotor and generator speeds, the power and the shaft torque

@@ -607,7 +607,7 @@ pub fn settle_tower(sys: &System, inputs: &Inputs, t: f64, x: &State) -> Result<
         return Ok(x);
     };
     let mut ws = Workspace::new(sys);
-    x[TOWER_RATE..INFLOW].fill(0.0);
+    x[TOWER_RATE..TOWER_RATE + TOWER_MODES].fill(0.0);
     for _ in 0..SETTLE_ITERATIONS {
         derivative(sys, inputs, t, &x, &mut ws)?;
         let to_body = motion(&x).pose.rotation.transpose();
