@@ -578,7 +578,7 @@ fn rotor_frame(input: BemInput) -> RotorFrame {
     if (bem.flags & BEM_SKEWED_WAKE) != 0u {
         // The relative wind at the apex (src/model/bem.rs `rotor_skew`), body axes.
         let arm = rot * bem.apex.xyz;
-        let wind = vec3<f32>(speed_at(input.inflow, input.pose.translation.z + arm.z), 0.0, 0.0);
+        let wind = free_stream(input.inflow, input.pose.translation.xyz + arm);
         let v = frame.to_body * (wind - input.velocity.xyz - cross(input.angular_velocity.xyz, arm));
         frame.skew = skew_angle(frame.xs, v);
         frame.downwind = downwind_azimuth(frame.xs, shaft_up(), v);
@@ -591,15 +591,16 @@ fn blade_axes_of(input: BemInput, blade: u32) -> BladeAxes {
     return blade_axes(input.rotor.azimuth + TWO_PI * f32(blade) / f32(bem.blades));
 }
 
-// Element `i` of the blade with `axes`: it sees the wind at its own inertial height minus its
+// Element `i` of the blade with `axes`: it sees the free stream at its own inertial position
+// (`free_stream`, which the entry point defines: the sheared profile, or the field where the
+// simulation kernel has one, src/model/wind.rs `FreeStream::velocity_at`) minus its
 // velocity from platform motion and rotor rotation. Returns its solution (warm-started from
 // `previous` when `warm`); its force over the element, body axes, is `element_force`.
 fn element_load(input: BemInput, frame: RotorFrame, axes: BladeAxes, i: u32, previous: f32, warm: bool) -> ElementOutput {
     let element = elements[i];
     let p = bem.apex.xyz + axes.span * element.r;
     let arm = frame.rot * p;
-    let z = input.pose.translation.z + arm.z;
-    let wind = vec3<f32>(speed_at(input.inflow, z), 0.0, 0.0);
+    let wind = free_stream(input.inflow, input.pose.translation.xyz + arm);
     let disturbed = tower_disturbed_wind(input, frame, p, wind);
     let point_velocity = input.velocity.xyz + cross(input.angular_velocity.xyz, arm);
     let spin = cross(frame.xs, axes.span) * input.rotor.speed;

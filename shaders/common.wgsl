@@ -267,12 +267,17 @@ struct RotorStateGpu {
     _pad0: u32,
 }
 
-// src/model/wind.rs `Inflow`.
+// src/model/wind.rs `Inflow`, or the full field of realisation `field` at `time` (s)
+// (NO_FIELD: the profile; src/gpu/layout.rs `InflowGpu`).
 struct InflowGpu {
     hub_speed: f32,
     shear_exponent: f32,
     hub_height: f32,
+    field: u32,
+    time: f32,
     _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
 }
 
 // One realisation's motion, rotor state and inflow.
@@ -585,6 +590,31 @@ struct WindGpu {
     // 1/dt of the record, 1/s (rounded once from f64).
     inverse_dt: f32,
     _pad0: u32,
+}
+
+// One realisation's full wind field and its two loaded chunk slots (src/gpu/layout.rs
+// `FieldGpu`, which documents the fields; src/model/wind_field.rs `WindField`). nt = 0: none.
+struct FieldGpu {
+    ny: u32,
+    nz: u32,
+    nt: u32,
+    periodic: u32,
+    slot_steps: u32,
+    slot0_first: i32,
+    slot1_first: i32,
+    sample_offset: u32,
+    slot_stride: u32,
+    inverse_dy: f32,
+    inverse_dz: f32,
+    inverse_dt: f32,
+    inverse_speed: f32,
+    half_width: f32,
+    z_bottom: f32,
+    x0: f32,
+    hub_height: f32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
 }
 
 // One query of the standalone wind kernel: the speed of `realisation` at t (s).

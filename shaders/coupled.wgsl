@@ -46,9 +46,10 @@ fn nacelle_rotation(input: BemInput, rot: mat3x3<f32>) -> mat3x3<f32> {
 }
 
 // The rotor's input: it moves with the nacelle frame (the platform's, for a rigid tower).
-fn bem_input(x: StateGpu, cmd: Commands, hub_speed: f32) -> BemInput {
+// It samples realisation r's wind at t (s): its field, or the profile of its hub speed.
+fn bem_input(r: u32, t: f32, x: StateGpu, cmd: Commands) -> BemInput {
     let rotor = RotorStateGpu(x.azimuth, x.speed, cmd.pitch, 0u);
-    let inflow = InflowGpu(hub_speed, sim.shear_exponent, bem.apex.z, 0u);
+    let inflow = InflowGpu(hub_wind(r, t).x, sim.shear_exponent, bem.apex.z, field_of(r), t, 0u, 0u, 0u);
     if sim.tower.enabled == 0u {
         return BemInput(pose_of(x), x.velocity, x.omega, rotor, inflow);
     }
@@ -91,7 +92,7 @@ fn morison_input(x: StateGpu, time: Time) -> MorisonInput {
 // Lane `first` of `stride`'s share of the rotor, mooring and Morison loads of realisation r
 // at state x, time (time, t), under `cmd`, in the CPU's order.
 fn partial_loads(r: u32, time: Time, t: f32, x: StateGpu, cmd: Commands, first: u32, stride: u32) -> Loads {
-    let input = bem_input(x, cmd, hub_speed(r, t));
+    let input = bem_input(r, t, x, cmd);
     return Loads(
         rotor_sum(input, r, true, first, stride),
         mooring_sum(r, pose_of(x), true, first, stride),
@@ -105,8 +106,13 @@ fn derivative(r: u32, time: Time, t: f32, x: StateGpu, cmd: Commands, parts: Loa
     var ev: Derivative;
     let rot = rotation_matrix(x.angles.xyz);
     let omega = x.omega.xyz;
-    ev.hub_speed = hub_speed(r, t);
-    let input = bem_input(x, cmd, ev.hub_speed);
+    let input = bem_input(r, t, x, cmd);
+    ev.hub_speed = input.inflow.hub_speed;
+    if !rotor_in_field_window(input) {
+        ev.cause = SIM_CAUSE_FIELD_WINDOW;
+        ev.cause_value = t;
+        return ev;
+    }
     ev.rotor = rotor_total(input, parts.rotor);
     // rotor_total gives the moment about the nacelle frame's origin: move it to the PRP.
     let arm = input.pose.translation.xyz - x.position.xyz;

@@ -10,7 +10,6 @@ use crate::gpu::bem;
 use crate::gpu::context::{AdapterChoice, GpuContext, GpuError};
 use crate::gpu::simulation::{Decomposition, Simulator};
 use crate::scenario::Scenario;
-use crate::scenario::wind::gpu_refusal;
 use clap::ValueEnum;
 
 /// Which runner simulates the ensemble.
@@ -58,16 +57,16 @@ pub struct Opened {
 }
 
 /// Opens the runner of `choice` for `scenario`: `gpu` fails with the adapter's error or the
-/// scenario's reason the GPU cannot run it ([`gpu_refusal`], [`bem::gpu_refusal`]), `auto`
-/// falls back to the CPU and names the reason.
+/// scenario's reason the GPU cannot run it ([`bem::gpu_refusal`]: the rotor's unsteady
+/// aerodynamics; full wind fields run on both), `auto` falls back to the CPU and names the
+/// reason.
 pub fn open(choice: &Choice, scenario: &Scenario) -> Result<Opened, GpuError> {
     let threads = rayon::current_num_threads();
     let cpu = |why: String| Opened {
         runner: Box::new(CpuRunner),
         description: format!("{why}running on the CPU with {threads} threads"),
     };
-    let refusal =
-        gpu_refusal(scenario).or_else(|| bem::gpu_refusal(&scenario.rotor).map(String::from));
+    let refusal = bem::gpu_refusal(&scenario.rotor).map(String::from);
     match (choice.backend, refusal) {
         (Backend::Cpu, _) => Ok(cpu("backend cpu: ".into())),
         (Backend::Gpu, Some(why)) => Err(GpuError::Model(why)),

@@ -7,7 +7,6 @@
 mod common;
 
 use common::check::{Worst, finite, zip};
-use fowt::backend::{self, Backend, Choice};
 use fowt::channels::Fixed;
 use fowt::cpu::{self, CpuRunner, RunOptions};
 use fowt::ensemble;
@@ -354,37 +353,6 @@ fn bad_wind_inputs_name_the_file_and_the_field() {
         assert!(message.contains(reason), "says {reason}: {message}");
     }
     std::fs::remove_dir_all(&dir).ok();
-}
-
-#[test]
-fn the_gpu_refuses_a_field_and_auto_runs_it_on_the_cpu() {
-    let s = oc3(&[
-        "wind.ti=0.1",
-        "wind.kind=\"field\"",
-        "simulation.duration=20",
-    ]);
-    let choice = |backend| Choice {
-        backend,
-        ..Choice::default()
-    };
-    let refused = backend::open(&choice(Backend::Gpu), &s)
-        .err()
-        .expect("gpu refuses");
-    assert!(
-        refused.to_string().contains("wind.kind = \"field\""),
-        "{refused}"
-    );
-    let auto = backend::open(&choice(Backend::Auto), &s).expect("auto opens");
-    assert!(
-        auto.description.contains("wind.kind = \"field\""),
-        "{}",
-        auto.description
-    );
-    assert!(
-        auto.description.contains("on the CPU"),
-        "{}",
-        auto.description
-    );
 }
 
 #[test]

@@ -180,7 +180,11 @@ fn rust_layouts() -> Vec<RustLayout> {
             hub_speed,
             shear_exponent,
             hub_height,
-            _pad0
+            field,
+            time,
+            _pad0,
+            _pad1,
+            _pad2
         }),
         rust_layout!(BemInput {
             pose,
@@ -442,6 +446,28 @@ fn model_layouts() -> Vec<RustLayout> {
             _pad0
         }),
         rust_layout!(WindQuery { realisation, t }),
+        rust_layout!(FieldGpu {
+            ny,
+            nz,
+            nt,
+            periodic,
+            slot_steps,
+            slot0_first,
+            slot1_first,
+            sample_offset,
+            slot_stride,
+            inverse_dy,
+            inverse_dz,
+            inverse_dt,
+            inverse_speed,
+            half_width,
+            z_bottom,
+            x0,
+            hub_height,
+            _pad0,
+            _pad1,
+            _pad2
+        }),
     ]
 }
 

@@ -20,6 +20,12 @@ fn write_elements(r: u32) {
     }
 }
 
+// The free stream at the inertial point p: the standalone kernel's inputs carry the sheared
+// profile only (src/model/wind.rs `Inflow::velocity_at`).
+fn free_stream(inflow: InflowGpu, p: vec3<f32>) -> vec3<f32> {
+    return vec3<f32>(speed_at(inflow, p.z), 0.0, 0.0);
+}
+
 // Realisation-major per-realisation scratch (`bem_phi`, `line_out`): realisation r's item k of
 // `per` at r * per + k, the order the host reads `line_out` back in.
 fn scratch_slot(r: u32, k: u32, per: u32) -> u32 {

@@ -40,12 +40,46 @@ fn seconds(half_steps: u32) -> f32 {
     return f32(half_steps) * 0.5 * sim.dt;
 }
 
+// The free stream at the inertial point p (src/model/wind.rs `RotorInflow::velocity_at`): the
+// realisation's field at the inflow's time, or the sheared profile of the hub-point series.
+fn free_stream(inflow: InflowGpu, p: vec3<f32>) -> vec3<f32> {
+    if inflow.field != NO_FIELD {
+        return field_velocity(inflow.field, p, inflow.time);
+    }
+    return vec3<f32>(speed_at(inflow, p.z), 0.0, 0.0);
+}
+
+// Whether the loaded chunks of the field the rotor of `input` samples hold every point it
+// samples: the elements and the apex lie within the tip radius of the apex.
+fn rotor_in_field_window(input: BemInput) -> bool {
+    if input.inflow.field == NO_FIELD {
+        return true;
+    }
+    let apex = input.pose.translation.x + (rotation_matrix(input.pose.rotation.xyz) * bem.apex.xyz).x;
+    return field_window_holds(input.inflow.field, input.inflow.time, apex - bem.tip_radius, apex + bem.tip_radius);
+}
+
+// The free stream averaged over every blade element's inertial position (src/cpu/mod.rs
+// `disc_average_wind`, behind RtVAvgxh).
+fn disc_average_wind(input: BemInput) -> vec3<f32> {
+    let rot = rotation_matrix(input.pose.rotation.xyz);
+    var sum = vec3<f32>(0.0);
+    for (var blade = 0u; blade < bem.blades; blade++) {
+        let span = blade_axes_of(input, blade).span;
+        for (var i = 0u; i < bem.elements; i++) {
+            let p = bem.apex.xyz + span * elements[i].r;
+            sum += free_stream(input.inflow, input.pose.translation.xyz + rot * p);
+        }
+    }
+    return sum / f32(bem.blades * bem.elements);
+}
+
 // The channel values of src/cpu/mod.rs `push_outputs` from the evaluation `ev` at (t, x).
 fn channel_values(r: u32, t: u32, x: StateGpu, cmd: Commands, ev: Derivative) -> array<f32, MAX_CHANNELS> {
     var v: array<f32, MAX_CHANNELS>;
     let rot = rotation_matrix(x.angles.xyz);
     let to_body = transpose(rot);
-    let input = bem_input(x, cmd, ev.hub_speed);
+    let input = bem_input(r, seconds(t), x, cmd);
     let nacelle_rot = nacelle_rotation(input, rot);
     let shaft = nacelle_rot * shaft_axis();
     let apex = rot * bem.apex.xyz;
@@ -59,7 +93,11 @@ fn channel_values(r: u32, t: u32, x: StateGpu, cmd: Commands, ev: Derivative) ->
     // ElastoDyn's LSShftFxa: aerodynamic force plus the rotor's weight less its inertial force.
     let shaft_thrust = dot(shaft, ev.rotor.out.force.xyz + sim.rotor_mass * specific);
     let apex_velocity = input.velocity.xyz + cross(input.angular_velocity.xyz, nacelle_rot * bem.apex.xyz);
-    let relative_wind = vec3<f32>(ev.hub_speed, 0.0, 0.0) - apex_velocity;
+    var wind = vec3<f32>(ev.hub_speed, 0.0, 0.0);
+    if input.inflow.field != NO_FIELD {
+        wind = disc_average_wind(input);
+    }
+    let relative_wind = wind - apex_velocity;
     let generator_speed = sim.gearbox_ratio * (x.speed - x.twist_rate);
     var lss_torque = ev.rotor.out.torque - sim.rotor_inertia * ev.rotor_acceleration;
     if sim.torsion != 0u {
@@ -80,8 +118,11 @@ fn channel_values(r: u32, t: u32, x: StateGpu, cmd: Commands, ev: Derivative) ->
     v[CH_RtAeroFxh] = ev.rotor.out.thrust / 1e3;
     v[CH_RotTorq] = lss_torque / 1e3;
     v[CH_RtVAvgxh] = dot(relative_wind, shaft);
-    // The hub-point series at the undisplaced hub (`Wind::hub_velocity`): along x only.
-    v[CH_Wind1VelX] = ev.hub_speed;
+    // The wind at the undisplaced hub (`Wind::hub_velocity`).
+    let hub = hub_wind(r, seconds(t));
+    v[CH_Wind1VelX] = hub.x;
+    v[CH_Wind1VelY] = hub.y;
+    v[CH_Wind1VelZ] = hub.z;
     v[CH_LSShftTq] = lss_torque / 1e3;
     let root = blade_root_moments(input, ev.rotor, transpose(nacelle_rot) * specific);
     v[CH_RootMxb1] = root.x / 1e3;

@@ -24,6 +24,17 @@ pub fn readable_storage<T: Pod>(device: &wgpu::Device, label: &str, data: &[T]) 
     })
 }
 
+/// A read-only storage buffer of `count` values of type T (zero) that the host rewrites
+/// between submissions (`Queue::write_buffer`).
+pub fn streamed_storage<T: Pod>(device: &wgpu::Device, label: &str, count: usize) -> wgpu::Buffer {
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some(label),
+        size: (count.max(1) * size_of::<T>()) as u64,
+        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
+}
+
 /// A bind-group entry binding the whole of `buffer`.
 pub fn entry(binding: u32, buffer: &wgpu::Buffer) -> wgpu::BindGroupEntry<'_> {
     wgpu::BindGroupEntry {

@@ -468,9 +468,21 @@ pub struct InflowGpu {
     pub shear_exponent: f32,
     /// Reference height, m.
     pub hub_height: f32,
+    /// The realisation whose full field ([`FieldGpu`]) the rotor samples instead of the
+    /// sheared profile, or [`NO_FIELD`].
+    pub field: u32,
+    /// Simulation time at which the field is sampled, s.
+    pub time: f32,
     /// Padding.
     pub _pad0: u32,
+    /// Padding.
+    pub _pad1: u32,
+    /// Padding.
+    pub _pad2: u32,
 }
+
+/// [`InflowGpu::field`]: the rotor samples the sheared profile of the hub speed.
+pub const NO_FIELD: u32 = u32::MAX;
 
 /// One realisation's input to the BEM kernel: the platform
 /// [`Motion`](crate::model::frame::Motion), the rotor state and the inflow.
@@ -575,7 +587,8 @@ impl From<&crate::model::wind::Inflow> for InflowGpu {
             hub_speed: i.hub_speed as f32,
             shear_exponent: i.shear_exponent as f32,
             hub_height: i.hub_height as f32,
-            _pad0: 0,
+            field: NO_FIELD,
+            ..Default::default()
         }
     }
 }
@@ -831,6 +844,9 @@ pub const SIM_CAUSE_ROTOR_SPEED: u32 = 5;
 pub const SIM_CAUSE_MOORING: u32 = 6;
 /// [`SimState::cause`]: the coupled mass matrix is singular.
 pub const SIM_CAUSE_SINGULAR: u32 = 7;
+/// [`SimState::cause`]: the rotor would sample its wind field outside the chunk loaded on the
+/// device (value: the simulation time, s).
+pub const SIM_CAUSE_FIELD_WINDOW: u32 = 8;
 
 /// One channel's running statistics (Welford), f32.
 #[repr(C)]
@@ -1051,6 +1067,62 @@ pub struct WindGpu {
     /// Padding.
     pub _pad0: u32,
 }
+
+/// One realisation's full wind field on the device, built by
+/// [`FieldStream`](crate::gpu::wind::FieldStream) from a
+/// [`WindField`](crate::model::wind_field::WindField): its geometry, and the field steps of
+/// the two chunk slots loaded now (the kernel reads one while the host writes the other).
+/// Slot k holds the steps `slot_first[k] ..` `slot_first[k] + slot_steps`, counted unwrapped
+/// (a periodic field's step k is its step k mod nt), each step every point (y fastest) and
+/// component (u, v, w), from `sample_offset + k · slot_stride` in the field samples. `nt = 0`:
+/// the realisation has no field.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
+pub struct FieldGpu {
+    /// Points across (y).
+    pub ny: u32,
+    /// Points up (z).
+    pub nz: u32,
+    /// Steps of the whole field (0: no field).
+    pub nt: u32,
+    /// 1 when the field is periodic in time (it wraps), 0 when it holds its end values.
+    pub periodic: u32,
+    /// Steps a slot holds.
+    pub slot_steps: u32,
+    /// First step of slot 0 (unwrapped), or [`FIELD_SLOT_EMPTY`].
+    pub slot0_first: i32,
+    /// First step of slot 1.
+    pub slot1_first: i32,
+    /// Index of slot 0's first sample.
+    pub sample_offset: u32,
+    /// Samples from slot 0 to slot 1.
+    pub slot_stride: u32,
+    /// 1/dy, 1/m.
+    pub inverse_dy: f32,
+    /// 1/dz, 1/m.
+    pub inverse_dz: f32,
+    /// 1/dt, 1/s.
+    pub inverse_dt: f32,
+    /// 1/(hub mean speed), the frozen-turbulence advection, s/m.
+    pub inverse_speed: f32,
+    /// Half the grid width, m.
+    pub half_width: f32,
+    /// Height of the lowest row above SWL, m.
+    pub z_bottom: f32,
+    /// The x of the grid plane at t = 0, m (0 for a periodic field, else half the width).
+    pub x0: f32,
+    /// Hub height of the field, m.
+    pub hub_height: f32,
+    /// Padding.
+    pub _pad0: u32,
+    /// Padding.
+    pub _pad1: u32,
+    /// Padding.
+    pub _pad2: u32,
+}
+
+/// [`FieldGpu::slot0_first`]: a slot that holds no chunk yet (no step index reaches it).
+pub const FIELD_SLOT_EMPTY: i32 = i32::MIN / 2;
 
 /// One query of the standalone wind kernel: the hub-height speed of `realisation` at `t`.
 #[repr(C)]

@@ -272,17 +272,3 @@ impl FieldPlans {
 fn plan_key(s: &Scenario) -> (u64, u64) {
     (s.wind.speed.to_bits(), s.wind.ti.to_bits())
 }
-
-/// Why the GPU runner refuses this scenario's wind, if it does: the device samples the
-/// hub-point series only until the full field lands there.
-pub fn gpu_refusal(s: &Scenario) -> Option<String> {
-    let kind = match s.wind.source {
-        WindSource::Hub => return None,
-        WindSource::Field(_) => "field",
-        WindSource::Turbsim(_) => "turbsim",
-    };
-    Some(format!(
-        "wind.kind = \"{kind}\": the GPU runner samples the hub-point series only \
-         (wind.kind = \"hub\"); the CPU runs full fields"
-    ))
-}

@@ -67,14 +67,15 @@ use crate::gpu::constants::{
     TURNING_META_BINDING,
 };
 use crate::gpu::context::{GpuContext, GpuError};
+use crate::gpu::layout::SimParams;
 use crate::gpu::layout::{SIM_DIVERGED, SIM_DONE, SimState};
 use crate::gpu::morison::SeaData;
+use crate::gpu::wind::FieldStream;
 use crate::gpu::{kernels, simulation_source};
 use crate::model::coupled::System;
-use crate::scenario::Scenario;
-use crate::scenario::wind::gpu_refusal;
+use crate::model::wind::{Wind, WindSeries};
 use readback::Readback;
-use upload::{Batch, initial_state, sim_params};
+use upload::{Batch, Environment, initial_state, sim_params};
 
 /// Dispatches per queue submission.
 const DISPATCHES_PER_SUBMIT: u64 = 64;
@@ -84,6 +85,14 @@ pub const TURNING_CAPACITY: usize = 4096;
 /// hardware GPU's dispatch.
 const DEFAULT_BATCH: usize = 1024;
 
+/// Default length of a full field's time chunks, s ([`GpuSettings::field_chunk`]).
+pub const FIELD_CHUNK: f64 = 10.0;
+/// Default reach of the rotor apex along x from the field's x = 0 plane, m
+/// ([`GpuSettings::field_margin`]): the NREL 5 MW's 5 m overhang, a spar's surge under rated
+/// thrust and storm waves (OC3 Hywind: ≈ 20 m mean and ± 10 m) and the 90 m hub's sweep at
+/// 10° pitch (16 m), rounded up.
+pub const FIELD_MARGIN: f64 = 50.0;
+
 /// How to run a batch on the GPU.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GpuSettings {
@@ -92,6 +101,13 @@ pub struct GpuSettings {
     pub turning_capacity: usize,
     /// Derivative evaluations per dispatch; `None` sizes it for the adapter.
     pub evaluations_per_dispatch: Option<u32>,
+    /// Simulated seconds per chunk of a full wind field streamed to the device (≥ 2 steps;
+    /// src/gpu/wind.rs `FieldStream`).
+    pub field_chunk: f64,
+    /// How far along x the rotor apex may move from the field's x = 0 plane, m: a chunk
+    /// holds the field that points this far plus the tip radius up- or downwind sample. A
+    /// rotor that moves further stops with that cause.
+    pub field_margin: f64,
 }
 
 impl Default for GpuSettings {
@@ -99,6 +115,8 @@ impl Default for GpuSettings {
         Self {
             turning_capacity: TURNING_CAPACITY,
             evaluations_per_dispatch: None,
+            field_chunk: FIELD_CHUNK,
+            field_margin: FIELD_MARGIN,
         }
     }
 }
@@ -172,9 +190,11 @@ impl Simulator {
         &self.ctx
     }
 
-    /// The most realisations whose turning points fit one storage binding (the largest
-    /// per-realisation buffer), and at most 65 535 workgroups.
-    fn realisations_per_batch(&self, scenario: &Scenario) -> usize {
+    /// The most realisations whose turning points, and whose field slots (those of `batch`),
+    /// fit one storage binding (the largest per-realisation buffers), and at most 65 535
+    /// workgroups.
+    fn realisations_per_batch(&self, batch: &[Prepared]) -> usize {
+        let scenario = &batch[0].scenario;
         let limits = self.ctx.limits();
         let binding = limits
             .max_storage_buffer_binding_size
@@ -183,9 +203,30 @@ impl Simulator {
         let fatigue = chans.iter().filter(|c| c.fatigue).count().max(1);
         let capacity = self.settings.turning_capacity.max(2);
         let by_binding = binding / (fatigue * capacity * size_of::<f32>());
+        let field = self.field_stream(batch).samples() / batch.len() * size_of::<f32>();
+        let by_field = binding / field.max(1);
         let by_groups = limits.max_compute_workgroups_per_dimension as usize
             * self.decomposition.realisations_per_workgroup() as usize;
-        by_binding.min(by_groups).max(1)
+        by_binding.min(by_groups).min(by_field).max(1)
+    }
+
+    /// The full fields of `batch`, streamed with these settings.
+    fn field_stream<'a>(&self, batch: &'a [Prepared]) -> FieldStream<'a> {
+        let first = &batch[0];
+        let tip = System::new(&first.scenario).rotor.tip_radius;
+        let fields = batch
+            .iter()
+            .map(|p| match &p.wind {
+                Wind::Field(f) => Some(f.as_ref()),
+                Wind::Hub(_) => None,
+            })
+            .collect();
+        FieldStream::new(
+            fields,
+            self.settings.field_chunk,
+            self.settings.field_margin + tip,
+            first.scenario.simulation.dt,
+        )
     }
 
     /// One batch that fits the device: the model of its first realisation (a study varies only
@@ -221,16 +262,24 @@ impl Simulator {
         params.turning_capacity = self.settings.turning_capacity.max(2) as u32;
         // The device tables take owned records; a copy per batch is small next to its run.
         let seas: Vec<_> = batch.iter().map(|p| p.sea.clone()).collect();
-        let winds = batch
+        // A realisation with a field never reads its hub record: a steady one stands in.
+        let winds: Vec<WindSeries> = batch
             .iter()
             .map(|p| {
-                let refused = || GpuError::Model(gpu_refusal(&p.scenario).unwrap_or_default());
-                p.wind.hub_series().cloned().ok_or_else(refused)
+                p.wind
+                    .hub_series()
+                    .cloned()
+                    .unwrap_or_else(|| WindSeries::steady(0.0))
             })
-            .collect::<Result<Vec<_>, _>>()?;
+            .collect();
+        let mut fields = self.field_stream(batch);
         let sea_data = SeaData::new(&self.ctx, &seas, 0.5 * scenario.simulation.dt)?;
         let trips = trips_per_evaluation(scenario, sea_data.most_components);
         params.evaluations = budget::evaluations_per_dispatch(&self.ctx, &self.settings, trips)?;
+        if !fields.is_empty() {
+            // A dispatch spans less than a chunk (`advance`): at most 4 evaluations a step.
+            params.evaluations = params.evaluations.min(fields.evaluations_per_chunk());
+        }
         let upload = Batch {
             scenario,
             sys: &sys,
@@ -240,7 +289,7 @@ impl Simulator {
             winds: &winds,
             kept,
         };
-        let readback = self.dispatch(&upload, batch)?;
+        let readback = self.dispatch(&upload, &mut fields, batch)?;
         Ok(readback::collect(scenario, &params, &readback))
     }
 }
@@ -253,10 +302,10 @@ impl Runner for Simulator {
                 format!("{} keep flags for {} realisations", keep.len(), batch.len()).into(),
             );
         }
-        let Some(first) = batch.first() else {
+        if batch.is_empty() {
             return Ok(Vec::new());
-        };
-        let per_batch = self.realisations_per_batch(&first.scenario);
+        }
+        let per_batch = self.realisations_per_batch(batch);
         let mut out = Vec::with_capacity(batch.len());
         for (part, keep) in batch.chunks(per_batch).zip(keep.chunks(per_batch)) {
             out.extend(self.run_batch(part, keep)?);
@@ -271,9 +320,14 @@ impl Runner for Simulator {
 
 impl Simulator {
     /// Uploads, dispatches until the end and reads back.
-    fn dispatch(&self, b: &Batch, batch: &[Prepared]) -> Result<Readback, GpuError> {
+    fn dispatch(
+        &self,
+        b: &Batch,
+        fields: &mut FieldStream,
+        batch: &[Prepared],
+    ) -> Result<Readback, GpuError> {
         let model = self.model_group(b)?;
-        let environment = self.environment_group(b)?;
+        let environment = self.environment_group(b, fields)?;
         let out = self.outputs(b)?;
         let io = self.bind_group(
             IO_GROUP,
@@ -290,11 +344,9 @@ impl Simulator {
         );
         self.advance(
             b,
-            [
-                (MODEL_GROUP, &model),
-                (IO_GROUP, &io),
-                (ENVIRONMENT_GROUP, &environment),
-            ],
+            fields,
+            &environment,
+            [(MODEL_GROUP, &model), (IO_GROUP, &io)],
         )?;
         let readback = self.read(&out)?;
         if let Some((i, s)) = readback
@@ -322,21 +374,112 @@ impl Simulator {
     }
 
     /// Dispatches until every realisation has had the loop iterations of the whole run:
-    /// four stages a step, one per output sample and one to finish.
-    fn advance(&self, b: &Batch, groups: [(u32, &wgpu::BindGroup); 3]) -> Result<(), GpuError> {
+    /// four stages a step, one per output sample and one to finish. With full fields the host
+    /// writes chunk c + 1 into the slot of chunk c − 1 as soon as the next dispatch starts in
+    /// chunk c (no later work reads chunk c − 1: the realisations advance in lockstep, a
+    /// dispatch spans less than a chunk, and the queue runs a write after the work submitted
+    /// before it), so the device works on chunk c while chunk c + 1 is on its way.
+    fn advance(
+        &self,
+        b: &Batch,
+        fields: &mut FieldStream,
+        environment: &Environment,
+        groups: [(u32, &wgpu::BindGroup); 2],
+    ) -> Result<(), GpuError> {
         let ctx = &self.ctx;
         let per_group = self.decomposition.realisations_per_workgroup();
         let workgroups = workgroups(ctx, b.states.len(), per_group)?;
-        let total = b.params.total_steps as u64;
-        let iterations = 4 * total + total / b.params.output_every as u64 + 2;
-        let dispatches = iterations.div_ceil(b.params.evaluations as u64);
+        let schedule = Schedule::new(b.params);
+        let evaluations = u64::from(b.params.evaluations);
+        let iterations = schedule.iterations();
+        let dispatches = iterations.div_ceil(evaluations);
+        // The chunks of the first and the last iteration of dispatch d.
+        let first_chunk = |d: u64| fields.chunk_of_step(schedule.step_of(d * evaluations));
+        let last_chunk = |d: u64| {
+            fields.chunk_of_step(schedule.step_of(((d + 1) * evaluations).min(iterations) - 1))
+        };
+        let final_chunk = last_chunk(dispatches - 1);
+        let mut loads = vec![0];
+        let mut loaded = 0;
+        let mut submissions = Vec::new();
         let mut done = 0;
         while done < dispatches {
-            let chunk = DISPATCHES_PER_SUBMIT.min(dispatches - done);
-            let encoder = encode_dispatches(ctx, &self.pipeline, &groups, workgroups, chunk);
+            while loaded < final_chunk && first_chunk(done) >= loaded {
+                loaded += 1;
+                loads.push(done);
+            }
+            let mut end = done + 1;
+            assert!(
+                last_chunk(done) <= loaded,
+                "a dispatch spans more than a field chunk"
+            );
+            while end < dispatches
+                && end - done < DISPATCHES_PER_SUBMIT
+                && last_chunk(end) <= loaded
+                && (loaded == final_chunk || first_chunk(end) < loaded)
+            {
+                end += 1;
+            }
+            submissions.push((done, end));
+            done = end;
+        }
+        let groups = [
+            groups[0],
+            groups[1],
+            (ENVIRONMENT_GROUP, &environment.group),
+        ];
+        let mut next_load = 0;
+        for (start, end) in submissions {
+            // Chunk k goes up before the submission that starts at dispatch loads[k].
+            while next_load < loads.len() && loads[next_load] <= start {
+                environment.load(ctx, fields, next_load as u64);
+                next_load += 1;
+            }
+            let encoder = encode_dispatches(ctx, &self.pipeline, &groups, workgroups, end - start);
             ctx.queue.submit([encoder.finish()]);
-            done += chunk;
         }
         Ok(())
+    }
+}
+
+/// The kernel's loop iterations in order (shaders/kernels/simulate.wgsl): step n's output
+/// sample when n is a multiple of `output_every`, then its four RK4 stages; after the last
+/// step its sample and the iteration that finds the run done. All realisations that run are
+/// at the same iteration.
+struct Schedule {
+    total_steps: u64,
+    output_every: u64,
+}
+
+impl Schedule {
+    fn new(params: &SimParams) -> Self {
+        Self {
+            total_steps: u64::from(params.total_steps),
+            output_every: u64::from(params.output_every),
+        }
+    }
+
+    /// Iterations before step n's first.
+    fn start(&self, n: u64) -> u64 {
+        4 * n + n.div_ceil(self.output_every)
+    }
+
+    /// Iterations of the whole run, with one to spare.
+    fn iterations(&self) -> u64 {
+        self.start(self.total_steps) + 2
+    }
+
+    /// The step whose evaluations iteration i runs (the last step's end for those after it).
+    fn step_of(&self, i: u64) -> u64 {
+        let (mut lo, mut hi) = (0, self.total_steps);
+        while lo < hi {
+            let mid = (lo + hi).div_ceil(2);
+            if self.start(mid) <= i {
+                lo = mid;
+            } else {
+                hi = mid - 1;
+            }
+        }
+        lo
     }
 }

@@ -11,9 +11,9 @@ use crate::ensemble::Raw;
 use crate::gpu::buffers::{read_back, staging_for};
 use crate::gpu::context::GpuError;
 use crate::gpu::layout::{
-    ChannelStats, SIM_CAUSE_HEAVE, SIM_CAUSE_MOORING, SIM_CAUSE_NOT_FINITE, SIM_CAUSE_PITCH,
-    SIM_CAUSE_ROLL, SIM_CAUSE_ROTOR_SPEED, SIM_DIVERGED, SIM_NOT_KEPT, SimParams, SimState,
-    TurningMeta,
+    ChannelStats, SIM_CAUSE_FIELD_WINDOW, SIM_CAUSE_HEAVE, SIM_CAUSE_MOORING, SIM_CAUSE_NOT_FINITE,
+    SIM_CAUSE_PITCH, SIM_CAUSE_ROLL, SIM_CAUSE_ROTOR_SPEED, SIM_DIVERGED, SIM_NOT_KEPT, SimParams,
+    SimState, TurningMeta,
 };
 use crate::model::coupled;
 use crate::model::divergence::Absurd;
@@ -75,6 +75,10 @@ fn cause(s: &SimState, draft: f64) -> String {
         .to_string(),
         SIM_CAUSE_ROTOR_SPEED => Absurd::RotorSpeed { rpm: value }.to_string(),
         SIM_CAUSE_MOORING => format!("mooring: line {} could not be solved", value as usize + 1),
+        SIM_CAUSE_FIELD_WINDOW => format!(
+            "wind field: at t = {value} s the rotor reaches beyond the field chunk loaded on \
+             the device (raise GpuSettings::field_margin, the apex's reach along x)"
+        ),
         _ => coupled::Failure::Singular.to_string(),
     }
 }

@@ -1,28 +1,29 @@
 //! What a batch uploads: the model group (every load model's data, shared by the batch's
 //! realisations, which differ only in their environment), the environment group (each
-//! realisation's sea and wind record) and the per-realisation states with the output and
+//! realisation's sea, wind record and full-field chunks) and the per-realisation states with the output and
 //! scratch buffers the kernel fills.
 
 use super::Simulator;
 use crate::ensemble::Prepared;
 use crate::gpu::bem::RotorData;
 use crate::gpu::buffers::{
-    check_binding_size, entry, output_buffer, readable_storage, storage, uniform,
+    check_binding_size, entry, output_buffer, readable_storage, storage, streamed_storage, uniform,
 };
 use crate::gpu::catenary::gpu_lines;
 use crate::gpu::constants::{
-    CONTROLLER_BINDING, ENVIRONMENT_GROUP, FATIGUE_CHANNELS_BINDING, HYDROSTATICS_BINDING,
-    LINES_BINDING, MODEL_GROUP, MOORING_BINDING, MORISON_BINDING, SIM_BINDING,
-    SPAR_SECTIONS_BINDING, STRIPS_BINDING, WIND_SAMPLES_BINDING, WINDS_BINDING,
+    CONTROLLER_BINDING, ENVIRONMENT_GROUP, FATIGUE_CHANNELS_BINDING, FIELD_SAMPLES_BINDING,
+    FIELDS_BINDING, HYDROSTATICS_BINDING, LINES_BINDING, MODEL_GROUP, MOORING_BINDING,
+    MORISON_BINDING, SIM_BINDING, SPAR_SECTIONS_BINDING, STRIPS_BINDING, WIND_SAMPLES_BINDING,
+    WINDS_BINDING,
 };
-use crate::gpu::context::GpuError;
+use crate::gpu::context::{GpuContext, GpuError};
 use crate::gpu::hydrostatics::spar_sections;
 use crate::gpu::layout::{
-    ChannelStats, ControllerGpu, HydrostaticsParams, LineOutput, MassGpu, MorisonParams, Params,
-    SIM_NOT_KEPT, SimParams, SimState, StateGpu, TowerGpu, TurningMeta,
+    ChannelStats, ControllerGpu, FieldGpu, HydrostaticsParams, LineOutput, MassGpu, MorisonParams,
+    Params, SIM_NOT_KEPT, SimParams, SimState, StateGpu, TowerGpu, TurningMeta,
 };
 use crate::gpu::morison::{SeaData, strips};
-use crate::gpu::wind::WindTables;
+use crate::gpu::wind::{FieldStream, WindTables};
 use crate::model::coupled::{self, System};
 use crate::model::divergence::{MAX_ROTOR_RPM, MAX_TILT_DEG};
 use crate::model::frame::{Mat3, Vec3};
@@ -41,6 +42,29 @@ pub(super) struct Batch<'b> {
     pub seas: &'b SeaData,
     pub winds: &'b [WindSeries],
     pub kept: usize,
+}
+
+/// The environment group and the field buffers the host rewrites as the run goes on.
+pub(super) struct Environment {
+    pub group: wgpu::BindGroup,
+    table: wgpu::Buffer,
+    chunks: wgpu::Buffer,
+}
+
+impl Environment {
+    /// Writes chunk `c` of `fields` into its slots and the table that says so (before the
+    /// next submission; after those submitted so far).
+    pub fn load(&self, ctx: &GpuContext, fields: &mut FieldStream, c: u64) {
+        if fields.is_empty() {
+            return;
+        }
+        let (first, samples) = fields.load(c);
+        let offset = (first * size_of::<f32>()) as u64;
+        ctx.queue
+            .write_buffer(&self.chunks, offset, bytemuck::cast_slice(&samples));
+        ctx.queue
+            .write_buffer(&self.table, 0, bytemuck::cast_slice(fields.table()));
+    }
 }
 
 /// The buffers a batch writes and reads back.
@@ -262,8 +286,13 @@ impl Simulator {
         Ok(self.bind_group(MODEL_GROUP, "simulate model", &entries))
     }
 
-    /// The environment group: the realisations' seas and wind records.
-    pub(super) fn environment_group(&self, b: &Batch) -> Result<wgpu::BindGroup, GpuError> {
+    /// The environment group: the realisations' seas, wind records and full fields (their
+    /// table and chunk slots, filled by [`Environment::load`]).
+    pub(super) fn environment_group(
+        &self,
+        b: &Batch,
+        fields: &FieldStream,
+    ) -> Result<Environment, GpuError> {
         let device = &self.ctx.device;
         let wind = WindTables::new(b.winds);
         check_binding_size(
@@ -271,14 +300,28 @@ impl Simulator {
             "wind sample bytes",
             size_of_val(wind.samples.as_slice()),
         )?;
+        check_binding_size(
+            &self.ctx,
+            "field chunk bytes",
+            fields.samples() * size_of::<f32>(),
+        )?;
         let records = storage(device, "winds", &wind.winds);
         let samples = storage(device, "wind samples", &wind.samples);
+        let table = streamed_storage::<FieldGpu>(device, "fields", fields.table().len());
+        let chunks = streamed_storage::<f32>(device, "field samples", fields.samples());
         let mut entries = b.seas.entries().to_vec();
         entries.extend([
             entry(WINDS_BINDING, &records),
             entry(WIND_SAMPLES_BINDING, &samples),
+            entry(FIELDS_BINDING, &table),
+            entry(FIELD_SAMPLES_BINDING, &chunks),
         ]);
-        Ok(self.bind_group(ENVIRONMENT_GROUP, "simulate environment", &entries))
+        let group = self.bind_group(ENVIRONMENT_GROUP, "simulate environment", &entries);
+        Ok(Environment {
+            group,
+            table,
+            chunks,
+        })
     }
 
     /// The realisations' states (uploaded) and the outputs and scratch the kernel fills.
