@@ -15,7 +15,8 @@
 //! `FOWT_BENCH_MODELS=rigid,tower,field` (default `rigid`) runs each case on the rigid
 //! structure in the hub-point wind, with the flexible tower (`[model.dofs]` tower modes 1 and
 //! 2 fore-aft and side-to-side on), and in the full-field wind (`wind.kind = "field"`, the
-//! default grid; the CPU only: the GPU refuses a field), in one run.
+//! default grid, generated per realisation; on the GPU streamed in chunks of the default
+//! `GpuSettings`), in one run.
 //! Each case runs once: an ensemble is long enough to average out the machine's noise.
 
 mod common;
@@ -24,7 +25,11 @@ use common::{Timing, describe, timed};
 use fowt::cpu::CpuRunner;
 use fowt::ensemble;
 use fowt::gpu::GpuContext;
-use fowt::gpu::simulation::{Decomposition, Simulator, TURNING_CAPACITY, memory_per_realisation};
+use fowt::gpu::simulation::{
+    Decomposition, FIELD_CHUNK, FIELD_MARGIN, Simulator, TURNING_CAPACITY, memory_per_realisation,
+};
+use fowt::gpu::wind::FieldStream;
+use fowt::model::wind::Wind;
 use fowt::scenario::{self, Scenario};
 use std::path::Path;
 use std::time::Instant;
@@ -90,14 +95,11 @@ fn main() {
     for model in &models {
         let s = load_case(seconds, model);
         if model == "field" {
-            // The hub series `describe` reads is the field's statistics' target; the field
-            // itself runs on the CPU alone, so no device memory to count.
             println!(
                 "the field: wind.kind = \"field\", its default grid, generated per realisation"
             );
-        } else {
-            print_memory(&load_case(600.0, model), model);
         }
+        print_memory(&load_case(600.0, model), model);
         println!("case: ({model}) {}", describe(&s));
         for &n in &sizes {
             for backend in &backends {
@@ -108,27 +110,40 @@ fn main() {
 }
 
 /// Device memory per realisation of a ten-minute case (the wind record grows with the
-/// duration).
+/// duration; a full field's chunk slots do not).
 fn print_memory(ten_minutes: &Scenario, model: &str) {
-    let sea = ten_minutes.sea(0);
-    let wind = ten_minutes.wind_series(0);
+    let p = ensemble::prepare(ten_minutes, 0).expect("realisation 0 prepares");
     let chans = ten_minutes.channels();
+    let (wind_samples, field_samples) = match &p.wind {
+        Wind::Hub(series) => (series.speeds.len(), 0),
+        // A realisation with a field carries a one-sample stand-in record.
+        Wind::Field(field) => {
+            let tip = ten_minutes.rotor.tip_radius;
+            let dt = ten_minutes.simulation.dt;
+            let stream = FieldStream::new(
+                vec![Some(field.as_ref())],
+                FIELD_CHUNK,
+                FIELD_MARGIN + tip,
+                dt,
+            );
+            (1, stream.samples())
+        }
+    };
     let bytes = memory_per_realisation(
         chans.len(),
         chans.iter().filter(|c| c.fatigue).count(),
         ten_minutes.mooring.lines.len(),
         ten_minutes.rotor.num_blades * ten_minutes.rotor.elements.len(),
-        sea.components.len(),
-        wind.speeds.len(),
+        p.sea.components.len(),
+        wind_samples + field_samples,
         TURNING_CAPACITY,
     );
     println!(
         "device memory per realisation ({model}, 600 s): {bytes} bytes ({:.1} KiB) with {} \
-         wave components, a {}-sample wind record and {TURNING_CAPACITY} turning points per \
-         fatigue channel",
+         wave components, a {wind_samples}-sample wind record, {field_samples} field-chunk \
+         samples and {TURNING_CAPACITY} turning points per fatigue channel",
         bytes as f64 / 1024.0,
-        sea.components.len(),
-        wind.speeds.len()
+        p.sea.components.len(),
     );
 }
 

@@ -1,4 +1,4 @@
-// The hub-height wind speed of each realisation, f32: a port of src/model/wind.rs
+// The wind of each realisation, f32. The hub-height series: a port of src/model/wind.rs
 // `WindSeries::speed_at`, the periodic linear interpolation of a record sampled at a fixed
 // step (a steady wind is a one-sample record). Every realisation has its own record: a
 // `WindGpu` in `winds` says where its samples lie in `wind_samples` (all records
@@ -6,7 +6,7 @@
 // Differences from the CPU, for f32: s = t/Δt is formed as t · (1/Δt), with 1/Δt rounded
 // once on the host, because a WGSL product is correctly rounded while its quotient may be
 // off by 2.5 ulp; the record's period is applied to the integer sample index, which is exact,
-// instead of to s, so the fraction s − ⌊s⌋ is exact too. No loops.
+// instead of to s, so the fraction s − ⌊s⌋ is exact too. The full field below. No loops.
 // common.wgsl is prepended to this file by src/gpu/mod.rs.
 
 @group(ENVIRONMENT_GROUP) @binding(WINDS_BINDING) var<storage, read> winds: array<WindGpu>;
@@ -33,7 +33,9 @@ fn hub_speed(realisation: u32, t: f32) -> f32 {
 // span of the field's steps, unwrapped (a periodic field's step k is its step k mod nt), so the
 // time cell of a sample is the CPU's without a wrap. Differences from the CPU, for f32: the
 // divisions by dy, dz, dt and the mean speed are products with their inverses, rounded once on
-// the host. A sample whose steps no loaded slot holds reads slot 0's nearest step (never memory
+// the host; the field time s (steps) is an f32 whose ulp at 600 s (12 000 steps of 0.05 s) is
+// 2⁻¹⁰ of a step, so the time interpolation is off by up to that fraction of a step's change
+// (≈ 3e-4 m/s for 0.3 m/s a step). A sample whose steps no loaded slot holds reads slot 0's nearest step (never memory
 // outside the slots); `field_window_holds` tells the kernel to stop that realisation first.
 
 @group(ENVIRONMENT_GROUP) @binding(FIELDS_BINDING) var<storage, read> fields: array<FieldGpu>;

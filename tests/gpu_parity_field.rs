@@ -13,14 +13,15 @@
 mod common;
 
 use common::check::{Worst, largest, smallest, zip};
-use common::{DECOMPOSITIONS, RuntimeDir, context, del_parity, seed};
-use fowt::channels::PLATFORM_DOFS;
+use common::{
+    DECOMPOSITIONS, RuntimeDir, context, del_parity, dof_trajectory_errors, kept_series, seed,
+};
 use fowt::cpu::CpuRunner;
 use fowt::ensemble::{self, Realisation};
 use fowt::gpu::simulation::{GpuSettings, Simulator};
 use fowt::model::coupled::System;
 use fowt::model::wind::Wind;
-use fowt::output::{Record, Status};
+use fowt::output::Status;
 use fowt::scenario::{self, Scenario};
 use std::path::Path;
 
@@ -51,11 +52,6 @@ fn load_case(seed: u64) -> Scenario {
         "waves.components=50".into(),
     ];
     scenario::load(Path::new("scenarios/oc3_hywind.toml"), &sets).expect("load case")
-}
-
-fn series<'a>(r: &'a Realisation, channel: &str) -> &'a [f64] {
-    let record: &Record = r.series.as_ref().expect("kept");
-    record.column(channel).expect("channel")
 }
 
 fn range(x: &[f64], what: &str) -> f64 {
@@ -105,22 +101,7 @@ fn parity(sim: &Simulator, s: &Scenario) {
     // Platform DOFs: within 1e-3 of the largest range of their kind, the bound and reasoning
     // of tests/gpu_parity_step.rs `trajectories` (the field changes the loads, not the f32
     // rounding that the coupled state carries).
-    for (d, channel) in PLATFORM_DOFS.iter().enumerate() {
-        let kind = if d < 3 {
-            &PLATFORM_DOFS[..3]
-        } else {
-            &PLATFORM_DOFS[3..]
-        };
-        let mut worst = Worst::new(format!(
-            "{channel}, of its kind's largest range (realisation, sample)"
-        ));
-        for (g, c) in zip("realisations", &gpu, &cpu) {
-            let scale = largest("ranges", kind.iter().map(|k| range(series(c, k), k)))
-                .max(f64::MIN_POSITIVE);
-            for (k, (a, b)) in zip(channel, series(g, channel), series(c, channel)).enumerate() {
-                worst.compare(*a, *b, scale, (g.index, k));
-            }
-        }
+    for worst in dof_trajectory_errors(&gpu, &cpu) {
         println!("{worst}");
         worst.assert_within(1e-3);
     }
@@ -134,7 +115,9 @@ fn parity(sim: &Simulator, s: &Scenario) {
         let bound = 2.0 * EPS * DURATION / 0.05 * change + 8.0 * EPS * value;
         for channel in ["Wind1VelX", "Wind1VelY", "Wind1VelZ"] {
             let mut worst = Worst::new(format!("{channel}, m/s (realisation, sample)"));
-            for (k, (a, b)) in zip(channel, series(g, channel), series(c, channel)).enumerate() {
+            for (k, (a, b)) in
+                zip(channel, kept_series(g, channel), kept_series(c, channel)).enumerate()
+            {
                 worst.compare(*a, *b, 1.0, (g.index, k));
             }
             println!("{worst}, bound {bound:.2e}");
@@ -147,8 +130,13 @@ fn parity(sim: &Simulator, s: &Scenario) {
     // DELs' bound below.
     let mut worst = Worst::new("RtVAvgxh, of its range (realisation, sample)");
     for (g, c) in zip("realisations", &gpu, &cpu) {
-        let scale = range(series(c, "RtVAvgxh"), "RtVAvgxh");
-        for (k, (a, b)) in zip("RtVAvgxh", series(g, "RtVAvgxh"), series(c, "RtVAvgxh")).enumerate()
+        let scale = range(kept_series(c, "RtVAvgxh"), "RtVAvgxh");
+        for (k, (a, b)) in zip(
+            "RtVAvgxh",
+            kept_series(g, "RtVAvgxh"),
+            kept_series(c, "RtVAvgxh"),
+        )
+        .enumerate()
         {
             worst.compare(*a, *b, scale, (g.index, k));
         }
@@ -164,8 +152,8 @@ fn parity(sim: &Simulator, s: &Scenario) {
 /// The largest |x| of the rotor apex over a CPU run: surge plus the apex's body position
 /// turned by the pitch (roll and yaw, a tenth of pitch and less, move it by centimetres).
 fn apex_reach(r: &Realisation, apex: (f64, f64)) -> f64 {
-    let surge = series(r, "PtfmSurge");
-    let pitch = series(r, "PtfmPitch");
+    let surge = kept_series(r, "PtfmSurge");
+    let pitch = kept_series(r, "PtfmPitch");
     largest(
         "apex x",
         zip("surge and pitch", surge, pitch).map(|(x, p)| {
@@ -217,12 +205,12 @@ fn margin_too_small(sim: &Simulator) {
     };
     println!("stopped at {time} s: {cause}");
     assert!(cause.contains("wind field"), "{cause}");
-    let passes = series(&cpu[1], "Time")
+    let passes = kept_series(&cpu[1], "Time")
         .iter()
         .zip(
-            series(&cpu[1], "PtfmSurge")
+            kept_series(&cpu[1], "PtfmSurge")
                 .iter()
-                .zip(series(&cpu[1], "PtfmPitch")),
+                .zip(kept_series(&cpu[1], "PtfmPitch")),
         )
         .find(|(_, (x, p))| {
             let p = p.to_radians();

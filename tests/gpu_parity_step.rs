@@ -8,13 +8,15 @@
 
 mod common;
 
-use common::check::{Worst, largest, smallest, zip};
-use common::{DECOMPOSITIONS, RuntimeDir, context, del_parity, seed};
+use common::check::{Worst, largest, zip};
+use common::{
+    DECOMPOSITIONS, RuntimeDir, context, del_parity, dof_trajectory_errors, kept_series, seed,
+};
 use fowt::channels::PLATFORM_DOFS;
 use fowt::cpu::CpuRunner;
 use fowt::ensemble::{self, Realisation};
 use fowt::gpu::simulation::{GpuSettings, Simulator};
-use fowt::output::{Record, Status};
+use fowt::output::Status;
 use fowt::scenario::{self, Scenario};
 use std::path::Path;
 
@@ -59,11 +61,6 @@ fn both(sim: &Simulator, s: &Scenario) -> (Vec<Realisation>, Vec<Realisation>) {
     (gpu, cpu)
 }
 
-fn series<'a>(r: &'a Realisation, channel: &str) -> &'a [f64] {
-    let record: &Record = r.series.as_ref().expect("kept");
-    record.column(channel).expect("channel")
-}
-
 /// One step of dt = 0.05 s from the scenario's initial state (at rest, rotor at its initial
 /// speed): the change of each platform DOF and velocity and of the rotor speed over the step.
 ///
@@ -79,7 +76,7 @@ fn one_step(sim: &Simulator, seed: u64) {
         .chain(&["PtfmTVxt", "PtfmTVyt", "PtfmTVzt", "RotSpeed"]);
     for channel in channels {
         let change = |r: &Realisation| {
-            let x = series(r, channel);
+            let x = kept_series(r, channel);
             assert_eq!(x.len(), 2, "{channel}: two samples, t = 0 and dt");
             x[1] - x[0]
         };
@@ -89,12 +86,12 @@ fn one_step(sim: &Simulator, seed: u64) {
         );
         let largest_value = largest(
             &format!("{channel}: CPU value"),
-            cpu.iter().map(|r| series(r, channel)[1].abs()),
+            cpu.iter().map(|r| kept_series(r, channel)[1].abs()),
         );
         let bound = 1e-3 * largest_change + 4.0 * f32::EPSILON as f64 * largest_value;
         let mut error = Worst::new(format!("one step {channel} (realisation)"));
         for (g, c) in zip("realisations", &gpu, &cpu) {
-            let (xg, xc) = (series(g, channel), series(c, channel));
+            let (xg, xc) = (kept_series(g, channel), kept_series(c, channel));
             assert_eq!(
                 xg.len(),
                 2,
@@ -118,27 +115,7 @@ fn one_step(sim: &Simulator, seed: u64) {
 fn trajectories(sim: &Simulator, seed: u64) {
     let s = load_case(60.0, 0.1, seed);
     let (gpu, cpu) = both(sim, &s);
-    let range = |r: &Realisation, channel: &str| {
-        let what = format!("{channel} CPU samples of realisation {}", r.index);
-        let x = series(r, channel);
-        largest(&what, x.iter().copied()) - smallest(&what, x.iter().copied())
-    };
-    for (d, channel) in PLATFORM_DOFS.iter().enumerate() {
-        let kind = if d < 3 {
-            &PLATFORM_DOFS[..3]
-        } else {
-            &PLATFORM_DOFS[3..]
-        };
-        let mut worst = Worst::new(format!(
-            "60 s {channel}, of its kind's largest range (realisation, sample)"
-        ));
-        for (g, c) in zip("realisations", &gpu, &cpu) {
-            let (xg, xc) = (series(g, channel), series(c, channel));
-            let scale = largest("ranges", kind.iter().map(|k| range(c, k))).max(f64::MIN_POSITIVE);
-            for (k, (a, b)) in zip(&format!("{channel} samples"), xg, xc).enumerate() {
-                worst.compare(*a, *b, scale, (g.index, k));
-            }
-        }
+    for worst in dof_trajectory_errors(&gpu, &cpu) {
         println!("{worst}");
         worst.assert_within(1e-3);
     }

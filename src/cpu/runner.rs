@@ -3,6 +3,7 @@
 //! points.
 
 use crate::ensemble::{Prepared, Raw, Runner, RunnerError};
+use crate::scenario::Scenario;
 use rayon::prelude::*;
 
 /// The multi-threaded f64 CPU runner (rayon's global pool: `RAYON_NUM_THREADS` threads, by
@@ -33,7 +34,7 @@ impl Runner for CpuRunner {
     }
 
     /// Four realisations per thread: every thread stays busy to the end of a batch.
-    fn default_batch(&self) -> usize {
+    fn default_batch(&self, _: &Scenario) -> usize {
         4 * rayon::current_num_threads()
     }
 }

@@ -42,9 +42,10 @@ pub trait Runner: Sync {
     /// One [`Raw`] per realisation, in the order of `batch`.
     fn simulate(&self, batch: &[Prepared], keep: &[bool]) -> Result<Vec<Raw>, RunnerError>;
 
-    /// Realisations per batch when the user names none: enough to keep the runner busy,
-    /// few enough that an interrupted run loses little.
-    fn default_batch(&self) -> usize;
+    /// Realisations per batch of `scenario` when the user names none: enough to keep the
+    /// runner busy, few enough that an interrupted run loses little (and that a batch's
+    /// prepared inputs, full wind fields included, fit the host).
+    fn default_batch(&self, scenario: &Scenario) -> usize;
 }
 
 /// Runs realisations `indices` of `scenario` through the pipeline on `runner`; keeps the full

@@ -143,7 +143,7 @@ pub fn run(
     runner: &dyn Runner,
     progress: &mut dyn FnMut(Progress),
 ) -> Result<PathBuf, EnsembleError> {
-    let batch_size = plan.batch_size.unwrap_or_else(|| runner.default_batch());
+    let batch_size = plan.batch_size.unwrap_or_else(|| runner.default_batch(s));
     s.check_memory(batch_size)?;
     std::fs::create_dir_all(&plan.out).map_err(|e| EnsembleError::Io(plan.out.clone(), e))?;
     let meta = ensemble_metadata(s, plan.realisations);

@@ -334,3 +334,71 @@ fn field_gpu(
         ..Default::default()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A field of `nt` steps at 0.05 s whose every sample is its step index.
+    fn indexed(nt: usize, periodic: bool, mean_speed: f64) -> WindField {
+        WindField {
+            ny: 3,
+            nz: 2,
+            nt,
+            dy: 60.0,
+            dz: 120.0,
+            dt: 0.05,
+            z_bottom: 30.0,
+            hub_height: 90.0,
+            mean_speed,
+            periodic,
+            velocity: (0..nt).flat_map(|k| [k as f32; 18]).collect(),
+        }
+    }
+
+    /// Every point within `reach` at every time of a chunk finds both steps of its time cell
+    /// in that chunk's slot, with the field's steps in it (the stored step k mod nt, or held
+    /// at the ends): the window the kernel checks (`field_window_holds`) and reads.
+    #[test]
+    fn a_chunk_holds_every_sample_within_reach_of_its_times() {
+        let (chunk, reach, dt) = (1.0, 40.0, 0.05);
+        for (periodic, speed) in [(true, 11.4), (true, 3.0), (false, 25.0)] {
+            let f = indexed(100, periodic, speed);
+            let mut stream = FieldStream::new(vec![None, Some(&f)], chunk, reach, dt);
+            let x0 = if periodic { 0.0 } else { 60.0 };
+            for c in 0..8u64 {
+                let (offset, samples) = stream.load(c);
+                let entry = stream.table()[1];
+                let first = i64::from(if c % 2 == 0 {
+                    entry.slot0_first
+                } else {
+                    entry.slot1_first
+                });
+                assert_eq!(offset, (c % 2) as usize * samples.len(), "chunk {c}'s slot");
+                // The chunk's steps and its last step's RK4 stages, one step beyond.
+                for k in 0..=21 {
+                    let t = c as f64 * chunk + k as f64 * dt;
+                    for x in [-reach, -7.0, 0.0, 13.0, reach] {
+                        let s = (t + (x0 - x) / speed) / f.dt;
+                        let s = if periodic { s } else { s.clamp(0.0, 99.0) };
+                        let i0 = (s.floor() as i64).min(if periodic { i64::MAX } else { 98 });
+                        for i in [i0, i0 + 1] {
+                            let local = (i - first) as usize;
+                            assert!(
+                                i >= first && local < stream.slot_steps(),
+                                "chunk {c}, t {t}, x {x}: step {i} outside {first}.."
+                            );
+                            let stored = samples[stream.slot_samples + local * 18];
+                            let want = if periodic {
+                                i.rem_euclid(100)
+                            } else {
+                                i.clamp(0, 99)
+                            };
+                            assert_eq!(stored, want as f32, "chunk {c}, step {i}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+}

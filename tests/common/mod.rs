@@ -96,3 +96,48 @@ pub fn del_parity(
     }
     worst
 }
+
+/// A kept realisation's series of `channel`.
+pub fn kept_series<'a>(r: &'a fowt::ensemble::Realisation, channel: &str) -> &'a [f64] {
+    let record = r.series.as_ref().expect("kept");
+    record.column(channel).expect("channel")
+}
+
+/// Each platform DOF's largest error, GPU against CPU over every kept sample, relative to the
+/// largest range of the DOFs of its kind (translations: surge, sway, heave; rotations: roll,
+/// pitch, yaw) on the CPU over the realisation (tests/gpu_parity_step.rs `trajectories` has
+/// why the kind's range).
+pub fn dof_trajectory_errors(
+    gpu: &[fowt::ensemble::Realisation],
+    cpu: &[fowt::ensemble::Realisation],
+) -> Vec<check::Worst<(u64, usize)>> {
+    use fowt::channels::PLATFORM_DOFS;
+    let range = |r: &fowt::ensemble::Realisation, channel: &str| {
+        let what = format!("{channel} CPU samples of realisation {}", r.index);
+        let x = kept_series(r, channel);
+        check::largest(&what, x.iter().copied()) - check::smallest(&what, x.iter().copied())
+    };
+    PLATFORM_DOFS
+        .iter()
+        .enumerate()
+        .map(|(d, channel)| {
+            let kind = if d < 3 {
+                &PLATFORM_DOFS[..3]
+            } else {
+                &PLATFORM_DOFS[3..]
+            };
+            let mut worst = check::Worst::new(format!(
+                "{channel}, of its kind's largest range (realisation, sample)"
+            ));
+            for (g, c) in check::zip("realisations", gpu, cpu) {
+                let scale = check::largest("ranges", kind.iter().map(|k| range(c, k)))
+                    .max(f64::MIN_POSITIVE);
+                let samples = check::zip(channel, kept_series(g, channel), kept_series(c, channel));
+                for (k, (a, b)) in samples.enumerate() {
+                    worst.compare(*a, *b, scale, (g.index, k));
+                }
+            }
+            worst
+        })
+        .collect()
+}

@@ -1,14 +1,16 @@
 //! Device memory per realisation: what one realisation occupies on the device (its series,
-//! kept for a few realisations only, not counted).
+//! kept for a few realisations only, not counted), a full field's two chunk slots included.
 
 use crate::gpu::layout::{
-    ChannelStats, LineOutput, SeaGpu, SimState, TurningMeta, WaveComponentGpu, WindGpu,
+    ChannelStats, FieldGpu, LineOutput, SeaGpu, SimState, TurningMeta, WaveComponentGpu, WindGpu,
 };
 
 /// Device bytes one realisation needs (its series not counted): its state, statistics of
 /// `channels`, turning points of `fatigue` channels, the mooring scratch of `lines`, the BEM
-/// warm start of `blade_elements`, `components` wave components and a wind record of
-/// `wind_samples`.
+/// warm start of `blade_elements`, `components` wave components and `wind_samples` f32 of
+/// wind: a hub-point record's samples, or a full field's two chunk slots
+/// ([`FieldStream::samples`](crate::gpu::wind::FieldStream::samples) per realisation) and
+/// the one-sample record that stands in for the series.
 pub fn memory_per_realisation(
     channels: usize,
     fatigue: usize,
@@ -27,4 +29,5 @@ pub fn memory_per_realisation(
         + size_of::<SeaGpu>()
         + size_of::<WindGpu>()
         + wind_samples * size_of::<f32>()
+        + size_of::<FieldGpu>()
 }

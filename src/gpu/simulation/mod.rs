@@ -44,8 +44,15 @@
 //!
 //! # Memory per realisation
 //! [`memory_per_realisation`] counts the device bytes a realisation needs: state, statistics,
-//! turning points, mooring scratch, its sea's components and wind record (its series too when
-//! kept).
+//! turning points, mooring scratch, its sea's components and wind record, a full field's two
+//! chunk slots (src/gpu/wind.rs `FieldStream`; its series too when kept).
+//!
+//! # Full fields
+//! A realisation's field stays on the host (generated in the prepare stage) and reaches the
+//! device a time chunk at a time ([`GpuSettings::field_chunk`], [`GpuSettings::field_margin`];
+//! src/gpu/wind.rs has the scheme): `advance` keeps every submission inside the chunks loaded
+//! for it. A batch's field slots must fit one storage binding, which caps the realisations
+//! per device batch ([`Simulator`]'s `realisations_per_batch`).
 
 pub mod budget;
 pub mod decomposition;
@@ -74,6 +81,8 @@ use crate::gpu::wind::FieldStream;
 use crate::gpu::{kernels, simulation_source};
 use crate::model::coupled::System;
 use crate::model::wind::{Wind, WindSeries};
+use crate::scenario::Scenario;
+use crate::scenario::wind::WindSource;
 use readback::Readback;
 use upload::{Batch, Environment, initial_state, sim_params};
 
@@ -84,6 +93,11 @@ pub const TURNING_CAPACITY: usize = 4096;
 /// Realisations per batch when the user names none: one part file per 1024, enough to fill a
 /// hardware GPU's dispatch.
 const DEFAULT_BATCH: usize = 1024;
+/// Realisations per batch of full fields when the user names none: the host holds each
+/// realisation's whole field (24.3 MB for 600 s of the default grid, ≈ 67 MB at the peak of
+/// its generation), so 128 hold ≈ 3.4 GB and peak near 8.6 GB (`Scenario::memory_estimate`);
+/// 128 workgroups of 64 lanes still fill most of a hardware GPU.
+const FIELD_BATCH: usize = 128;
 
 /// Default length of a full field's time chunks, s ([`GpuSettings::field_chunk`]).
 pub const FIELD_CHUNK: f64 = 10.0;
@@ -213,7 +227,7 @@ impl Simulator {
     /// The full fields of `batch`, streamed with these settings.
     fn field_stream<'a>(&self, batch: &'a [Prepared]) -> FieldStream<'a> {
         let first = &batch[0];
-        let tip = System::new(&first.scenario).rotor.tip_radius;
+        let tip = first.scenario.rotor.tip_radius;
         let fields = batch
             .iter()
             .map(|p| match &p.wind {
@@ -277,7 +291,7 @@ impl Simulator {
         let trips = trips_per_evaluation(scenario, sea_data.most_components);
         params.evaluations = budget::evaluations_per_dispatch(&self.ctx, &self.settings, trips)?;
         if !fields.is_empty() {
-            // A dispatch spans less than a chunk (`advance`): at most 4 evaluations a step.
+            // So that a dispatch spans less than a chunk (`advance`).
             params.evaluations = params.evaluations.min(fields.evaluations_per_chunk());
         }
         let upload = Batch {
@@ -313,8 +327,12 @@ impl Runner for Simulator {
         Ok(out)
     }
 
-    fn default_batch(&self) -> usize {
-        DEFAULT_BATCH
+    /// [`DEFAULT_BATCH`], or [`FIELD_BATCH`] for full fields, which the host holds whole.
+    fn default_batch(&self, scenario: &Scenario) -> usize {
+        match scenario.wind.source {
+            WindSource::Hub => DEFAULT_BATCH,
+            WindSource::Field(_) | WindSource::Turbsim(_) => FIELD_BATCH,
+        }
     }
 }
 
@@ -481,5 +499,36 @@ impl Schedule {
             }
         }
         lo
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Each step's iterations (its sample when due, four stages) map back to that step, in
+    /// order, to the last step's final sample.
+    #[test]
+    fn the_schedule_maps_every_iteration_to_its_step() {
+        for output_every in [1, 2, 3] {
+            let schedule = Schedule {
+                total_steps: 10,
+                output_every,
+            };
+            let mut i = 0;
+            for n in 0..10 {
+                let count = 4 + u64::from(n % output_every == 0);
+                for _ in 0..count {
+                    assert_eq!(
+                        schedule.step_of(i),
+                        n,
+                        "iteration {i}, every {output_every}"
+                    );
+                    i += 1;
+                }
+            }
+            assert_eq!(schedule.start(10), i);
+            assert_eq!(schedule.step_of(i + 1), 10);
+        }
     }
 }
