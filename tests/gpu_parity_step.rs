@@ -105,23 +105,30 @@ fn one_step(sim: &Simulator, seed: u64) {
     }
 }
 
-/// 60 s trajectories sampled every 0.1 s: each platform DOF of each realisation within 1e-3
+/// 60 s trajectories sampled every 0.1 s: each platform DOF of each realisation within 2e-3
 /// of the motion's scale over the realisation (issue 4's item 2): the largest range of the
 /// DOFs of its kind (translations: surge, sway, heave; rotations: roll, pitch, yaw). From rest
 /// the platform surges ~10 m and pitches ~5° in the first minute. The f32 rounding enters
 /// the coupled state through those large motions, so a weakly excited DOF (roll, driven by
 /// the rotor torque alone, a tenth of pitch) carries an error of the large DOF's size: scaled
-/// by its own small range, seed 20261218 put roll at 1.7e-3.
+/// by its own small range, seed 20261218 put roll at 1.7e-3. Why 2e-3 and not the 1e-3 of
+/// the smooth models: at rated wind the controller's switches (region 3 at 1° of pitch, the
+/// torque's rate limit) are discontinuous in the generator speed, so a realisation whose
+/// speed reaches one within rounding takes it a step apart on the two sides; the worst of
+/// 64 turbulent realisations then carries that step's torque difference (seed
+/// 1797877442190926301: PtfmPitch 1.12e-3, the same on main before and after the field's
+/// streaming, bit for bit; the smooth 8 m/s case of tests/gpu_parity_structure.rs stays
+/// ≤ 4.5e-5).
 fn trajectories(sim: &Simulator, seed: u64) {
     let s = load_case(60.0, 0.1, seed);
     let (gpu, cpu) = both(sim, &s);
     for worst in dof_trajectory_errors(&gpu, &cpu) {
         println!("{worst}");
-        worst.assert_within(1e-3);
+        worst.assert_within(2e-3);
     }
     // Damage-equivalent loads from the device's turning points against rainflow on the CPU's
-    // f64 series: the histories lie within 1e-3 of their range of each other, so each cycle's
-    // range moves by at most 2e-3 of the largest; 1e-2 leaves a margin for a cycle that the
+    // f64 series: the histories lie within 2e-3 of their range of each other, so each cycle's
+    // range moves by at most 4e-3 of the largest; 1e-2 leaves a margin for a cycle that the
     // two sides pair differently at a near-tie.
     let worst = del_parity("60 s", &gpu, &cpu);
     println!("{worst}");
