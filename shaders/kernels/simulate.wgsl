@@ -10,7 +10,9 @@
 // to `series`.
 //
 // Each loop iteration of an entry point runs one evaluation (`next_request`, the loads,
-// `complete_request`): an RK4 stage or an output sample, so `sim.evaluations` bounds a
+// `complete_request`): an RK4 stage, whose first at (t, x) under the command at t (the
+// controller is called before it) is the step's output sample too, as in src/cpu/mod.rs,
+// or after the last step the last sample, so `sim.evaluations` bounds a
 // dispatch's work and its loop trips (lavapipe stops a shader's loops after 65 535 iterations
 // without a word: the host sizes the budget and checks every realisation's step count at the
 // end). Realisations stay in lockstep: all of them are at the same step and stage; a
@@ -301,8 +303,9 @@ fn check_state(s: ptr<function, SimState>, x: StateGpu) {
     }
 }
 
-// What a realisation evaluates next: nothing (it is done, or diverged), the output sample of
-// its step, or an RK4 stage; at `half_steps` half steps, at state `x`, under `cmd`.
+// What a realisation evaluates next: nothing (it is done, or diverged), an RK4 stage (the
+// first also the step's output sample when one is due), or the last output sample after the
+// last step; at `half_steps` half steps, at state `x`, under `cmd`.
 struct Request {
     kind: u32,
     half_steps: u32,
@@ -314,11 +317,11 @@ const REQUEST_NONE: u32 = 0u;
 const REQUEST_SAMPLE: u32 = 1u;
 const REQUEST_STAGE: u32 = 2u;
 
-// The start of step `step` after its sample, if one was due: the end of the run, or the
-// controller call and the first stage.
+// The start of step `step`: the controller call (from the state at the step's start), then
+// the first stage; after the last step, the last output sample if one is due, else the end.
 fn start_step(s: ptr<function, SimState>) {
     let step = (*s).step;
-    if step == sim.total_steps {
+    if step == sim.total_steps && step % sim.output_every != 0u {
         (*s).status = SIM_DONE;
         return;
     }
@@ -335,23 +338,23 @@ fn start_step(s: ptr<function, SimState>) {
     (*s).k_sum = StateGpu();
 }
 
-// The next evaluation of realisation `s`: the output sample when one is due before its step,
-// else (after `start_step`) the RK4 stage it is at.
+// The next evaluation of realisation `s` (after `start_step` at a step's start): the RK4
+// stage it is at, or after the last step the last output sample.
 fn next_request(s: ptr<function, SimState>) -> Request {
     var req: Request;
     req.kind = REQUEST_NONE;
     if (*s).status != SIM_RUNNING {
         return req;
     }
-    let step = (*s).step;
     if (*s).phase == SIM_PHASE_SAMPLE {
-        if step % sim.output_every == 0u {
-            return Request(REQUEST_SAMPLE, 2u * step, (*s).x, commands(*s));
-        }
         start_step(s);
         if (*s).status != SIM_RUNNING {
             return req;
         }
+    }
+    let step = (*s).step;
+    if step == sim.total_steps {
+        return Request(REQUEST_SAMPLE, 2u * step, (*s).x, commands(*s));
     }
     let stage = (*s).phase;
     let x = stage_state((*s).x, (*s).k_prev, stage, sim.dt);
@@ -365,8 +368,8 @@ fn request_loads(r: u32, req: Request, first: u32, stride: u32) -> Loads {
     );
 }
 
-// Realisation r's request `req` completed with the total of its `loads`: the sample recorded and the step
-// started, or the RK4 stage taken (the fourth ends the step).
+// Realisation r's request `req` completed with the total of its `loads`: the RK4 stage taken
+// (the fourth ends the step) and the sample recorded if it is one's evaluation too.
 fn complete_request(r: u32, s: ptr<function, SimState>, req: Request, loads: Loads) {
     let time = time_at(req.half_steps);
     let ev = derivative(r, time, seconds(req.half_steps), req.x, req.cmd, loads);
@@ -374,12 +377,16 @@ fn complete_request(r: u32, s: ptr<function, SimState>, req: Request, loads: Loa
         fail(s, ev.cause, ev.cause_value, (*s).step);
         return;
     }
-    if req.kind == REQUEST_SAMPLE {
+    let stage = (*s).phase;
+    // Stage 1 is at (t, x) under the command at t: the output sample's evaluation too, as
+    // on the CPU (src/cpu/mod.rs `simulate`).
+    if req.kind == REQUEST_SAMPLE || (stage == SIM_PHASE_K1 && (*s).step % sim.output_every == 0u) {
         record_sample(r, s, channel_values(r, req.half_steps, req.x, req.cmd, ev));
-        start_step(s);
+    }
+    if req.kind == REQUEST_SAMPLE {
+        (*s).status = SIM_DONE;
         return;
     }
-    let stage = (*s).phase;
     (*s).k_prev = ev.dx;
     (*s).k_sum = state_axpy((*s).k_sum, stage_weight(stage), ev.dx);
     if stage < 4u {

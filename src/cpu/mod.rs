@@ -1,6 +1,13 @@
 //! The CPU reference runner: one realisation in f64, stepped with fixed-step RK4, the
 //! controller called once per step, outputs sampled every `simulation.output_dt`.
 //!
+//! Each step at t starts with the controller's call (from the state at t), then evaluates
+//! the right-hand side once at (t, x) under that new command: the evaluation is RK4's first
+//! stage and, when a sample is due, the output sample's loads. So the outputs at t see the
+//! torque and pitch commanded at t, as in OpenFAST, whose glue code calls ServoDyn's
+//! CalcOutput at t from ElastoDyn's outputs at t and hands the command to ElastoDyn's outputs
+//! at t. The last sample (t = duration) is an evaluation of its own.
+//!
 //! A realisation whose state leaves physics ([`crate::model::divergence`]) or whose loads
 //! cannot be evaluated stops with a [`Status::Diverged`] naming the time and the cause;
 //! everything recorded up to then is kept. [`CpuRunner`] runs an ensemble's prepared
@@ -91,24 +98,7 @@ pub fn simulate(p: &Prepared, rotor_locked: bool) -> RunOutput {
     let mut status = Status::Ok;
     for i in 0..=steps {
         let t = i as f64 * dt;
-        let inputs = Inputs {
-            sea,
-            wind,
-            generator_torque: ctrl.torque,
-            pitch: ctrl.pitch,
-            rotor_locked,
-        };
-        if i % every == 0 {
-            if let Err(e) = coupled::derivative(&sys, &inputs, t, &x, &mut ws) {
-                status = Status::Diverged {
-                    time: t,
-                    cause: e.to_string(),
-                };
-                break;
-            }
-            push_outputs(&mut record, &sys, &inputs, t, &x, &ws);
-        }
-        if i == steps {
+        if i == steps && i % every != 0 {
             break;
         }
         if !rotor_locked && i > 0 {
@@ -121,11 +111,31 @@ pub fn simulate(p: &Prepared, rotor_locked: bool) -> RunOutput {
             );
         }
         let inputs = Inputs {
+            sea,
+            wind,
             generator_torque: ctrl.torque,
             pitch: ctrl.pitch,
-            ..inputs
+            rotor_locked,
         };
-        match rk4::step(&x, t, dt, |t, x| {
+        // One evaluation at (t, x) under the command at t: the output sample's loads and
+        // RK4's first stage.
+        let k1 = match coupled::derivative(&sys, &inputs, t, &x, &mut ws) {
+            Ok(k1) => k1,
+            Err(e) => {
+                status = Status::Diverged {
+                    time: t,
+                    cause: e.to_string(),
+                };
+                break;
+            }
+        };
+        if i % every == 0 {
+            push_outputs(&mut record, &sys, &inputs, t, &x, &ws);
+        }
+        if i == steps {
+            break;
+        }
+        match rk4::step_from(&x, &k1, t, dt, |t, x| {
             coupled::derivative(&sys, &inputs, t, x, &mut ws)
         }) {
             Ok(next) => x = next,

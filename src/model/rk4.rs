@@ -10,9 +10,22 @@ pub fn step<const N: usize, E>(
     dt: f64,
     mut f: impl FnMut(f64, &[f64; N]) -> Result<[f64; N], E>,
 ) -> Result<[f64; N], E> {
-    let along = |k: &[f64; N], h: f64| std::array::from_fn(|i| x[i] + h * k[i]);
     let k1 = f(t, x)?;
-    let k2 = f(t + 0.5 * dt, &along(&k1, 0.5 * dt))?;
+    step_from(x, &k1, t, dt, f)
+}
+
+/// [`step`] with its first stage `k1 = f(t, x)` already evaluated (by a caller that needs
+/// that evaluation for itself too, such as an output sample at (t, x)): the same step, to
+/// the bit.
+pub fn step_from<const N: usize, E>(
+    x: &[f64; N],
+    k1: &[f64; N],
+    t: f64,
+    dt: f64,
+    mut f: impl FnMut(f64, &[f64; N]) -> Result<[f64; N], E>,
+) -> Result<[f64; N], E> {
+    let along = |k: &[f64; N], h: f64| std::array::from_fn(|i| x[i] + h * k[i]);
+    let k2 = f(t + 0.5 * dt, &along(k1, 0.5 * dt))?;
     let k3 = f(t + 0.5 * dt, &along(&k2, 0.5 * dt))?;
     let k4 = f(t + dt, &along(&k3, dt))?;
     Ok(std::array::from_fn(|i| {

@@ -34,8 +34,9 @@ pub fn trips_per_evaluation(s: &Scenario, components: usize) -> u64 {
 }
 
 /// Derivative evaluations per dispatch: the settings' value, else the most a software
-/// adapter's loop cut-off allows for `trips` per evaluation, else five per step of
-/// [`HARDWARE_STEPS_PER_DISPATCH`] steps (four RK4 stages and an output sample).
+/// adapter's loop cut-off allows for `trips` per evaluation, else four per step of
+/// [`HARDWARE_STEPS_PER_DISPATCH`] steps (the RK4 stages; an output sample shares the first's
+/// evaluation, shaders/kernels/simulate.wgsl).
 pub fn evaluations_per_dispatch(
     ctx: &GpuContext,
     settings: &GpuSettings,
@@ -53,6 +54,6 @@ pub fn evaluations_per_dispatch(
             }
             Ok((MAX_LOOP_ITERATIONS / trips) as u32)
         }
-        None => Ok((HARDWARE_STEPS_PER_DISPATCH * 5) as u32),
+        None => Ok((HARDWARE_STEPS_PER_DISPATCH * 4) as u32),
     }
 }

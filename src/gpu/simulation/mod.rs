@@ -392,7 +392,8 @@ impl Simulator {
     }
 
     /// Dispatches until every realisation has had the loop iterations of the whole run:
-    /// four stages a step, one per output sample and one to finish. With full fields the host
+    /// four stages a step (the first also the step's output sample), the last sample and one
+    /// to finish. With full fields the host
     /// writes chunk c + 1 into the slot of chunk c − 1 as soon as the next dispatch starts in
     /// chunk c (no later work reads chunk c − 1: the realisations advance in lockstep, a
     /// dispatch spans less than a chunk, and the queue runs a write after the work submitted
@@ -460,26 +461,24 @@ impl Simulator {
     }
 }
 
-/// The kernel's loop iterations in order (shaders/kernels/simulate.wgsl): step n's output
-/// sample when n is a multiple of `output_every`, then its four RK4 stages; after the last
-/// step its sample and the iteration that finds the run done. All realisations that run are
-/// at the same iteration.
+/// The kernel's loop iterations in order (shaders/kernels/simulate.wgsl): step n's four RK4
+/// stages, the first also its output sample when one is due; after the last step its sample
+/// and the iteration that finds the run done. All realisations that run are at the same
+/// iteration.
 struct Schedule {
     total_steps: u64,
-    output_every: u64,
 }
 
 impl Schedule {
     fn new(params: &SimParams) -> Self {
         Self {
             total_steps: u64::from(params.total_steps),
-            output_every: u64::from(params.output_every),
         }
     }
 
     /// Iterations before step n's first.
     fn start(&self, n: u64) -> u64 {
-        4 * n + n.div_ceil(self.output_every)
+        4 * n
     }
 
     /// Iterations of the whole run, with one to spare.
@@ -506,29 +505,19 @@ impl Schedule {
 mod tests {
     use super::*;
 
-    /// Each step's iterations (its sample when due, four stages) map back to that step, in
-    /// order, to the last step's final sample.
+    /// Each step's four iterations (its stages, the first also its sample when due) map back
+    /// to that step, in order, to the last step's final sample.
     #[test]
     fn the_schedule_maps_every_iteration_to_its_step() {
-        for output_every in [1, 2, 3] {
-            let schedule = Schedule {
-                total_steps: 10,
-                output_every,
-            };
-            let mut i = 0;
-            for n in 0..10 {
-                let count = 4 + u64::from(n % output_every == 0);
-                for _ in 0..count {
-                    assert_eq!(
-                        schedule.step_of(i),
-                        n,
-                        "iteration {i}, every {output_every}"
-                    );
-                    i += 1;
-                }
+        let schedule = Schedule { total_steps: 10 };
+        let mut i = 0;
+        for n in 0..10 {
+            for _ in 0..4 {
+                assert_eq!(schedule.step_of(i), n, "iteration {i}");
+                i += 1;
             }
-            assert_eq!(schedule.start(10), i);
-            assert_eq!(schedule.step_of(i + 1), 10);
         }
+        assert_eq!(schedule.start(10), i);
+        assert_eq!(schedule.step_of(i + 1), 10);
     }
 }
