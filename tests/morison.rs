@@ -172,18 +172,14 @@ fn regular_wave() -> (Sea, f64, f64, f64) {
     let omega = 2.0 * PI / 10.0;
     let k = wave_number(omega, DEPTH, G);
     let a = 3.0;
-    let sea = Sea {
-        depth: DEPTH,
-        gravity: G,
-        components: vec![WaveComponent {
-            amplitude: a,
-            omega,
-            k,
-            phase: 0.0,
-            direction: 0.0,
-        }],
-        current: Current::none(),
+    let component = WaveComponent {
+        amplitude: a,
+        omega,
+        k,
+        phase: 0.0,
+        direction: 0.0,
     };
+    let sea = Sea::new(DEPTH, G, vec![component], Current::none());
     (sea, omega, k, a)
 }
 
@@ -295,13 +291,12 @@ fn heave_excitation_is_the_froude_krylov_pressure_on_keel_and_taper() {
 }
 
 fn current(speed: f64, direction: f64) -> Sea {
-    let mut sea = Sea::still(DEPTH, G);
-    sea.current = Current {
+    let current = Current {
         speed,
         direction,
         profile: CurrentProfile::Uniform,
     };
-    sea
+    Sea::new(DEPTH, G, Vec::new(), current)
 }
 
 /// `∫D dz` over body heights [keel, top] of OC3's wetted part (D linear: exact).

@@ -357,8 +357,7 @@ fn random_sea(rng: &mut rand::rngs::Xoshiro256PlusPlus, seed: u64) -> Sea {
             },
         },
     };
-    let mut sea = Sea::still(depth, G);
-    sea.current = current;
+    let mut components = Vec::new();
     for heading in 0..1 + seed as usize % 2 {
         let spectrum = WaveSpectrum::Jonswap {
             hs: uniform(rng, 1.0, 12.0),
@@ -377,9 +376,9 @@ fn random_sea(rng: &mut rand::rngs::Xoshiro256PlusPlus, seed: u64) -> Sea {
             current,
             seed + 99 * heading as u64,
         );
-        sea.components.extend(part.components);
+        components.extend(part.components);
     }
-    sea
+    Sea::new(depth, G, components, current)
 }
 
 /// Points along a spar axis as `Morison` lays them: the keel, strips built as `a + j L`
@@ -450,8 +449,7 @@ fn kinematics_along_a_tilted_axis_equal_the_pointwise_kinematics() {
             let current = sea.current_velocity(p.z).norm();
             let (mut sv, mut sa, mut sp) = (current, 0.0, 0.0);
             for c in &sea.components {
-                let mut one = Sea::still(sea.depth, G);
-                one.components.push(*c);
+                let one = Sea::new(sea.depth, G, vec![*c], Current::none());
                 let k = one.kinematics(&p, t);
                 (sv, sa, sp) = (
                     sv + k.velocity.norm(),
@@ -529,14 +527,8 @@ fn skipped_terms_stay_within_their_bound() {
         phase: 1.9,
         direction: 0.0,
     };
-    let only = |c: WaveComponent| Sea {
-        components: vec![c],
-        ..Sea::still(DEPTH, G)
-    };
-    let sea = Sea {
-        components: vec![swell, short],
-        ..Sea::still(DEPTH, G)
-    };
+    let only = |c: WaveComponent| Sea::new(DEPTH, G, vec![c], Current::none());
+    let sea = Sea::new(DEPTH, G, vec![swell, short], Current::none());
     let [skip_v, skip_a, skip_p] = skip_bounds(&sea);
     let s: Vec<f64> = (0..60).map(|j| -1.0 - 2.0 * j as f64).collect();
     let (origin, axis, t) = (Vec3::new(3.0, -2.0, 0.0), Vec3::z(), 37.0);

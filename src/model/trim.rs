@@ -265,10 +265,7 @@ pub fn initial_conditions(s: &Scenario) -> Result<(State, ControllerState), Trim
     }
     let sys = System::new(s);
     let env = &s.environment;
-    let sea = Sea {
-        current: s.current,
-        ..Sea::still(env.water_depth, env.gravity)
-    };
+    let sea = Sea::new(env.water_depth, env.gravity, Vec::new(), s.current);
     let wind = Wind::Hub(WindSeries::steady(s.wind.speed));
     let inputs = Inputs {
         sea: &sea,
@@ -338,10 +335,7 @@ impl<'a> Trim<'a> {
         let env = &s.environment;
         Self {
             s,
-            sea: Sea {
-                current: s.current,
-                ..Sea::still(env.water_depth, env.gravity)
-            },
+            sea: Sea::new(env.water_depth, env.gravity, Vec::new(), s.current),
             wind: Wind::Hub(WindSeries::steady(s.wind.speed)),
             law: s.controller.torque_law(),
             ws: coupled::Workspace::new(&sys),

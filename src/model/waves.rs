@@ -221,7 +221,12 @@ impl Current {
 }
 
 /// Waves and current over a flat seabed.
-#[derive(Debug, Clone, PartialEq)]
+///
+/// Built by [`Sea::new`] (or [`Sea::still`], [`Sea::regular`], [`Sea::irregular`]), which also
+/// derives the constants of [`Sea::kinematics_along`]'s wave sum that depend on the sea alone.
+/// The fields are public to read; a sea with other fields is a new `Sea::new`, since one
+/// changed in place would keep the constants of the old one.
+#[derive(Debug, Clone)]
 pub struct Sea {
     /// Water depth, m.
     pub depth: f64,
@@ -231,17 +236,41 @@ pub struct Sea {
     pub components: Vec<WaveComponent>,
     /// The current.
     pub current: Current,
+    /// What the wave sum needs of each component and of the whole sea, derived once.
+    derived: Derived,
+}
+
+/// Two seas are equal when their depth, gravity, components and current are (what is derived
+/// from them follows).
+impl PartialEq for Sea {
+    fn eq(&self, other: &Self) -> bool {
+        (self.depth, self.gravity, &self.components, &self.current)
+            == (
+                other.depth,
+                other.gravity,
+                &other.components,
+                &other.current,
+            )
+    }
 }
 
 impl Sea {
-    /// Still water without current.
-    pub fn still(depth: f64, gravity: f64) -> Self {
-        Self {
+    /// The sea of `components` and `current` over water `depth` (m) under `gravity` (m/s²).
+    pub fn new(depth: f64, gravity: f64, components: Vec<WaveComponent>, current: Current) -> Self {
+        let mut sea = Self {
             depth,
             gravity,
-            components: Vec::new(),
-            current: Current::none(),
-        }
+            components,
+            current,
+            derived: Derived::default(),
+        };
+        sea.derived = Derived::of(&sea);
+        sea
+    }
+
+    /// Still water without current.
+    pub fn still(depth: f64, gravity: f64) -> Self {
+        Self::new(depth, gravity, Vec::new(), Current::none())
     }
 
     /// A regular Airy wave of height H (crest to trough, m) and period T (s) travelling
@@ -263,12 +292,7 @@ impl Sea {
             phase: 0.0,
             direction,
         };
-        Self {
-            depth,
-            gravity,
-            components: vec![component],
-            current,
-        }
+        Self::new(depth, gravity, vec![component], current)
     }
 
     /// A long-crested irregular sea from `spectrum` on `grid` (module docs: midpoint
@@ -300,12 +324,7 @@ impl Sea {
                 }
             })
             .collect();
-        Self {
-            depth,
-            gravity,
-            components,
-            current,
-        }
+        Self::new(depth, gravity, components, current)
     }
 
     /// Zeroth spectral moment of the discretised sea, m0 = Σ aᵢ²/2 (m²): the variance of
@@ -494,7 +513,6 @@ impl Sea {
             let z = (origin + s[j] * axis).z;
             (-self.depth..=0.0).contains(&z)
         };
-        let scales = Scales::of(self);
         let mut runs = [Run::default(); MAX_RUNS];
         let mut next = 0;
         while next < s.len() {
@@ -516,30 +534,15 @@ impl Sea {
                 start,
                 lanes: &mut lanes[..next - start],
             };
-            let mut headings = Headings::default();
             let mut groups = self.components.chunks_exact(GROUP);
-            for group in &mut groups {
+            let mut terms = self.derived.terms.chunks_exact(GROUP);
+            for (group, terms) in (&mut groups).zip(&mut terms) {
                 let group: &[WaveComponent; GROUP] = group.try_into().expect("chunks_exact");
-                self.add_group(
-                    group,
-                    &mut headings,
-                    &scales,
-                    line,
-                    t,
-                    &runs[..count],
-                    &mut sums,
-                );
+                let terms: &[Terms; GROUP] = terms.try_into().expect("chunks_exact");
+                self.add_group(group, terms, line, t, &runs[..count], &mut sums);
             }
-            for c in groups.remainder() {
-                self.add_group(
-                    &[*c],
-                    &mut headings,
-                    &scales,
-                    line,
-                    t,
-                    &runs[..count],
-                    &mut sums,
-                );
+            for (c, w) in groups.remainder().iter().zip(terms.remainder()) {
+                self.add_group(&[*c], &[*w], line, t, &runs[..count], &mut sums);
             }
             for (o, sum) in out[start..next].iter_mut().zip(sums.lanes.iter()) {
                 let total = sum.map(tree_sum);
@@ -550,30 +553,30 @@ impl Sea {
         }
     }
 
-    /// Adds the components of `group` along `runs` of `line` to `sums` (see
-    /// [`Sea::kinematics_along`]). Their recurrences are independent, so a group of
-    /// [`GROUP`] runs side by side and hides their latency; each lane's terms join that
-    /// lane's running sums at each point, which are summed across lanes once all groups
+    /// Adds the components of `group`, whose constants are `terms`, along `runs` of `line`
+    /// to `sums` (see [`Sea::kinematics_along`]). Their recurrences are independent, so a
+    /// group of [`GROUP`] runs side by side and hides their latency; each lane's terms join
+    /// that lane's running sums at each point, which are summed across lanes once all groups
     /// are in.
-    #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     fn add_group<const N: usize>(
         &self,
         group: &[WaveComponent; N],
-        headings: &mut Headings,
-        scales: &Scales,
+        terms: &[Terms; N],
         line: &Line,
         t: f64,
         runs: &[Run],
         sums: &mut Sums,
     ) {
         let Line { origin, axis, s } = *line;
-        let terms = group.map(|c| Terms::new(self, &c, headings.of(c.direction), axis, scales));
-        let coefficients = Coefficients::of(&terms);
+        let coefficients = Coefficients::of(terms);
+        // dθ/ds = k (axis · d̂) and d(kz)/ds = k axis_z along this line.
+        let rate_phase = terms.map(|w| w.k * (w.heading.1 * axis.x + w.heading.0 * axis.y));
+        let rate_depth = terms.map(|w| w.k * axis.z);
         for run in runs {
             let p = origin + s[run.first] * axis;
             let up = terms.map(|w| (w.k * (p.z + self.depth) - w.kh).exp());
-            let len = visited(&terms, &up, run, scales.budget);
+            let len = visited(terms, &up, &rate_depth, run, self.derived.scales.budget);
             if len == 0 {
                 continue;
             }
@@ -588,8 +591,8 @@ impl Sea {
             let angle = sin_cos(&theta);
             let (mut step_angle, mut step_up) = (([0.0; N], [1.0; N]), [1.0; N]);
             if len > 1 {
-                step_angle = sin_cos(&terms.map(|w| w.rate_phase * run.ds));
-                step_up = terms.map(|w| (w.rate_depth * run.ds).exp());
+                step_angle = sin_cos(&rate_phase.map(|r| r * run.ds));
+                step_up = rate_depth.map(|r| (r * run.ds).exp());
             }
             let mut lanes = Walk::new(std::array::from_fn(|i| {
                 let at = |(sin, cos): &([f64; N], [f64; N])| (sin[i], cos[i]);
@@ -616,6 +619,7 @@ pub const SKIP_TOLERANCE: f64 = 1e-10;
 const DEEP_WATER_EXPONENT: f64 = 30.0 * std::f64::consts::LN_2;
 
 /// The surface scales of [`SKIP_TOLERANCE`] and each group's share of it.
+#[derive(Debug, Clone, Copy, Default)]
 struct Scales {
     velocity: f64,
     acceleration: f64,
@@ -664,17 +668,24 @@ impl Sea {
 
 /// How many points of `run`, from its first (highest), the group of `terms` must visit:
 /// past them `Σ rᵢ e^{kᵢz}` is at most the group's budget (see [`Sea::kinematics_along`]).
-/// `up` holds the `e^{kᵢz}` at the first point. A NaN weight or sum keeps every point.
-fn visited<const N: usize>(terms: &[Terms; N], up: &[f64; N], run: &Run, budget: f64) -> usize {
+/// `up` holds the `e^{kᵢz}` at the first point, `rate_depth` the d(kᵢz)/ds. A NaN weight or
+/// sum keeps every point.
+fn visited<const N: usize>(
+    terms: &[Terms; N],
+    up: &[f64; N],
+    rate_depth: &[f64; N],
+    run: &Run,
+    budget: f64,
+) -> usize {
     let bound: f64 = terms.iter().zip(up).map(|(w, u)| w.weight * u).sum();
     if bound <= budget {
         return 0;
     }
     // Per step z falls by −axis_z Δs ≥ 0 (runs go down), so each e^{kz} shrinks by at
     // least e^{−k_min (−axis_z Δs)}.
-    let decay = terms
+    let decay = rate_depth
         .iter()
-        .map(|w| -w.rate_depth * run.ds)
+        .map(|r| -r * run.ds)
         .fold(f64::INFINITY, f64::min);
     let steps = (bound / budget).ln() / decay;
     if steps.is_finite() && steps < run.len as f64 {
@@ -736,7 +747,7 @@ fn groups(n: usize) -> usize {
     n / GROUP + n % GROUP
 }
 
-/// The last heading's `(β, sin β, cos β)`: long-crested seas take one `sin_cos` per call.
+/// The last heading's `(β, sin β, cos β)`: long-crested seas take one `sin_cos` per sea.
 struct Headings(f64, f64, f64);
 
 impl Default for Headings {
@@ -755,8 +766,29 @@ impl Headings {
     }
 }
 
-/// One component's constants along a line: the amplitudes of [`Sea::kinematics`] with the
-/// depth factors' denominators `1 ∓ e^{−2kh}` folded in, the phase and depth rates, and the
+/// What [`Sea::kinematics_along`] needs of the sea alone, derived once by [`Sea::new`]: each
+/// component's [`Terms`] and the [`Scales`] of the skipped-term bound.
+#[derive(Debug, Clone, Default)]
+struct Derived {
+    terms: Vec<Terms>,
+    scales: Scales,
+}
+
+impl Derived {
+    fn of(sea: &Sea) -> Self {
+        let scales = Scales::of(sea);
+        let mut headings = Headings::default();
+        let terms = sea
+            .components
+            .iter()
+            .map(|c| Terms::new(sea, c, headings.of(c.direction), &scales))
+            .collect();
+        Self { terms, scales }
+    }
+}
+
+/// One component's constants: the sine and cosine of its heading, the amplitudes of
+/// [`Sea::kinematics`] with the depth factors' denominators `1 ∓ e^{−2kh}` folded in, and the
 /// weight rᵢ of the skipped-term bound.
 #[derive(Debug, Clone, Copy)]
 struct Terms {
@@ -767,17 +799,12 @@ struct Terms {
     vel: [f64; 3],
     acc: [f64; 3],
     pressure: f64,
-    /// dθ/ds = k (axis · d̂).
-    rate_phase: f64,
-    /// d(kz)/ds = k axis_z.
-    rate_depth: f64,
     /// rᵢ: every term of the component is at most `rᵢ e^{kz}` times its surface scale.
     weight: f64,
 }
 
 impl Terms {
-    #[inline(always)]
-    fn new(sea: &Sea, c: &WaveComponent, heading: (f64, f64), axis: &Vec3, sc: &Scales) -> Self {
+    fn new(sea: &Sea, c: &WaveComponent, heading: (f64, f64), sc: &Scales) -> Self {
         let (dsin, dcos) = heading;
         let kh = c.k * sea.depth;
         let e2 = (-2.0 * kh).exp();
@@ -792,8 +819,6 @@ impl Terms {
             vel: [vel * dcos, vel * dsin, vel],
             acc: [c.omega * vel * dcos, c.omega * vel * dsin, -c.omega * vel],
             pressure,
-            rate_phase: c.k * (dcos * axis.x + dsin * axis.y),
-            rate_depth: c.k * axis.z,
             weight,
         }
     }
@@ -1051,12 +1076,28 @@ fn sin_cos<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
         sin[i] = if q & 2 == 0 { sq } else { -sq };
         cos[i] = if (q + 1) & 2 == 0 { cq } else { -cq };
     }
-    for i in 0..N {
-        if x[i].is_nan() || x[i].abs() >= 1.6e6 {
-            (sin[i], cos[i]) = x[i].sin_cos();
-        }
+    let outside = |v: &f64| v.is_nan() || v.abs() >= 1.6e6;
+    if x.iter().any(outside) {
+        libm_lanes(x, outside, |v, i| (sin[i], cos[i]) = v.sin_cos());
     }
     (sin, cos)
+}
+
+/// `set(xᵢ, i)` for the lanes that are `outside` a lane-wise function's range. Out of line
+/// and behind the caller's test, because libm's functions have no side effects: inlined,
+/// the compiler calls them on every lane and keeps the results it needs.
+#[cold]
+#[inline(never)]
+fn libm_lanes<const N: usize>(
+    x: &[f64; N],
+    outside: impl Fn(&f64) -> bool,
+    mut set: impl FnMut(f64, usize),
+) {
+    for (i, v) in x.iter().enumerate() {
+        if outside(v) {
+            set(*v, i);
+        }
+    }
 }
 
 /// θ = k s − ω t + φ, with s = x cos β + y sin β the distance along the heading.

@@ -16,10 +16,7 @@ impl Scenario {
         let (depth, g, current) = (env.water_depth, env.gravity, self.current);
         let spectrum = match w.kind {
             WaveKind::Still => {
-                return Sea {
-                    current,
-                    ..Sea::still(depth, g)
-                };
+                return Sea::new(depth, g, Vec::new(), current);
             }
             WaveKind::Regular => {
                 return Sea::regular(w.height, w.period, w.direction, depth, g, current);
