@@ -423,8 +423,9 @@ impl Sea {
     /// Consecutive wet points (−h ≤ z ≤ 0) equally spaced in s form runs. Along a run the
     /// phase `θ = θ₀ + m k (axis·d̂) Δs` and the depth exponentials `e^{kz}`, `e^{−k(z+2h)}` of
     /// the depth factors are geometric in m, so per component and run one `sin_cos` and one
-    /// `exp` at the run's first point (evaluated as in `kinematics`, with
-    /// `e^{−k(z+2h)} = e^{−2kh}/e^{kz}`) and one `sin_cos` and one `exp` for the step replace
+    /// `exp` at the run's first point (the formulas of `kinematics`, with
+    /// `e^{−k(z+2h)} = e^{−2kh}/e^{kz}`, in this module's lane-wise `sin_cos` and `exp`, each
+    /// within about an ulp of libm's) and one `sin_cos` and one `exp` for the step replace
     /// the two `sin_cos` and three `exp` per point: each exponential times `e^{iθ}` is a
     /// phasor advanced per step by one complex product with `e^{±k δz} e^{iδ}`. Each step
     /// rounds once, so m steps drift by ≈ m ε. A run starts at its highest point and goes
@@ -575,7 +576,7 @@ impl Sea {
         let rate_depth = terms.map(|w| w.k * axis.z);
         for run in runs {
             let p = origin + s[run.first] * axis;
-            let up = terms.map(|w| (w.k * (p.z + self.depth) - w.kh).exp());
+            let up = exp(&terms.map(|w| w.k * (p.z + self.depth) - w.kh));
             let len = visited(terms, &up, &rate_depth, run, self.derived.scales.budget);
             if len == 0 {
                 continue;
@@ -592,7 +593,7 @@ impl Sea {
             let (mut step_angle, mut step_up) = (([0.0; N], [1.0; N]), [1.0; N]);
             if len > 1 {
                 step_angle = sin_cos(&rate_phase.map(|r| r * run.ds));
-                step_up = rate_depth.map(|r| (r * run.ds).exp());
+                step_up = exp(&rate_depth.map(|r| r * run.ds));
             }
             let mut lanes = Walk::new(std::array::from_fn(|i| {
                 let at = |(sin, cos): &([f64; N], [f64; N])| (sin[i], cos[i]);
@@ -1100,6 +1101,48 @@ fn libm_lanes<const N: usize>(
     }
 }
 
+/// `e^{xᵢ}` of every lane, in a form vector units can run side by side (libm's `exp` is one
+/// call per value): fdlibm's `__ieee754_exp` (Sun Microsystems 1993; error below an ulp)
+/// without its branches. Reduction `r = x − n ln 2`, n the nearest integer to x/ln 2, with
+/// ln 2 split in two parts (`ln2HI` has 32 significant bits, so `n · ln2HI` is exact for
+/// |n| < 2²⁰), the rational approximation `e^r = 1 + 2r/(2 − c)` with c from fdlibm's
+/// minimax polynomial in r² on [−ln 2/2, ln 2/2], and the scale 2ⁿ built from n's bits.
+/// Lanes with |x| > 700 (where 2ⁿ would leave the normal range) or NaN go to libm.
+#[inline(always)]
+fn exp<const N: usize>(x: &[f64; N]) -> [f64; N] {
+    const LN2_HI: f64 = 6.931_471_803_691_238e-1;
+    const LN2_LO: f64 = 1.908_214_929_270_587_7e-10;
+    const P: [f64; 5] = [
+        1.666_666_666_666_660_2e-1,
+        -2.777_777_777_701_559_3e-3,
+        6.613_756_321_437_934e-5,
+        -1.653_390_220_546_525_2e-6,
+        4.138_136_797_057_238_5e-8,
+    ];
+    // Adding and subtracting 1.5·2⁵² rounds to the nearest integer (|v| < 2⁵¹); the low bits
+    // of the sum are then n itself, two's complement, which builds 2ⁿ without a conversion.
+    const ROUND: f64 = 6_755_399_441_055_744.0;
+    let mut out = [0.0; N];
+    for i in 0..N {
+        let shifted = x[i] * std::f64::consts::LOG2_E + ROUND;
+        let n = shifted - ROUND;
+        let hi = x[i] - n * LN2_HI;
+        let lo = n * LN2_LO;
+        let r = hi - lo;
+        let t = r * r;
+        let c = r - t * (P[0] + t * (P[1] + t * (P[2] + t * (P[3] + t * P[4]))));
+        let y = 1.0 - ((lo - (r * c) / (2.0 - c)) - hi);
+        let bits = shifted.to_bits().wrapping_sub(ROUND.to_bits());
+        let scale = f64::from_bits(bits.wrapping_add(1023) << 52);
+        out[i] = y * scale;
+    }
+    let outside = |v: &f64| v.is_nan() || v.abs() > 700.0;
+    if x.iter().any(outside) {
+        libm_lanes(x, outside, |v, i| out[i] = v.exp());
+    }
+    out
+}
+
 /// θ = k s − ω t + φ, with s = x cos β + y sin β the distance along the heading.
 fn phase(c: &WaveComponent, along: f64, t: f64) -> f64 {
     c.k * along - c.omega * t + c.phase
@@ -1130,7 +1173,54 @@ impl DepthFactors {
 
 #[cfg(test)]
 mod tests {
-    use super::sin_cos;
+    use super::{exp, sin_cos};
+
+    /// `exp` against libm over the exponents the wave sum takes (`k(z+h) − kh` down to a few
+    /// hundred, the steps `±k δz` near 0), the reduction's edges (odd multiples of ln 2 / 2),
+    /// and beyond its range (libm's fallback: underflow, overflow, infinities, NaN). The
+    /// bound, 2 ulps relative (libm and fdlibm are each within an ulp), would catch an error
+    /// in a coefficient, the reduction or the scale, which shows as 1e-10 or more.
+    #[test]
+    fn exp_matches_libm() {
+        let mut x = [0.0; 8];
+        let mut worst: f64 = 0.0;
+        let mut count = 0;
+        for j in 0..40_000 {
+            let v = -720.0 + j as f64 * 0.01813;
+            let edge = (2 * (j % 97) as i64 - 97) as f64 * 0.5 * std::f64::consts::LN_2;
+            x[j % 8] = match j % 5 {
+                0 => v,
+                1 => v * 1e-3,
+                2 => edge,
+                3 => -v * 1e-6,
+                _ => v * 0.99,
+            };
+            if j % 8 == 7 {
+                let e = exp(&x);
+                for i in 0..8 {
+                    let want = x[i].exp();
+                    assert!(e[i].is_finite() && e[i] >= 0.0, "{}", x[i]);
+                    worst = worst.max(((e[i] - want) / want).abs());
+                    count += 1;
+                }
+            }
+        }
+        assert_eq!(count, 40_000);
+        assert!(worst <= 2.0 * f64::EPSILON, "worst {worst:e}");
+        let special = [
+            -800.0,
+            710.0,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            0.0,
+            -0.0,
+        ];
+        let e = exp(&special);
+        for (x, e) in special.iter().zip(e) {
+            assert!(e.to_bits() == x.exp().to_bits(), "{x}: {e}");
+        }
+    }
 
     /// `sin_cos` against libm over the phases a sea reaches (|θ| up to ~5e3 rad at 600 s,
     /// both signs, quadrant edges) and beyond its reduction range (libm's fallback). The
