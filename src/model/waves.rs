@@ -1086,7 +1086,8 @@ fn sin_cos<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
 
 /// `set(xᵢ, i)` for the lanes that are `outside` a lane-wise function's range. Out of line
 /// and behind the caller's test, because libm's functions have no side effects: inlined,
-/// the compiler calls them on every lane and keeps the results it needs.
+/// the compiler may call them on every lane and keep the results it needs (it did for
+/// `exp`: every lane's libm call, then a select).
 #[cold]
 #[inline(never)]
 fn libm_lanes<const N: usize>(
@@ -1175,6 +1176,20 @@ impl DepthFactors {
 mod tests {
     use super::{exp, sin_cos};
 
+    /// Runs `check` on the 40 000 lanes `input(j)`, eight at a time, and counts them.
+    fn in_groups_of_eight(input: impl Fn(usize) -> f64, mut check: impl FnMut(&[f64; 8])) {
+        let mut x = [0.0; 8];
+        let mut count = 0;
+        for j in 0..40_000 {
+            x[j % 8] = input(j);
+            if j % 8 == 7 {
+                check(&x);
+                count += 8;
+            }
+        }
+        assert_eq!(count, 40_000);
+    }
+
     /// `exp` against libm over the exponents the wave sum takes (`k(z+h) − kh` down to a few
     /// hundred, the steps `±k δz` near 0), the reduction's edges (odd multiples of ln 2 / 2),
     /// and beyond its range (libm's fallback: underflow, overflow, infinities, NaN). The
@@ -1182,30 +1197,26 @@ mod tests {
     /// in a coefficient, the reduction or the scale, which shows as 1e-10 or more.
     #[test]
     fn exp_matches_libm() {
-        let mut x = [0.0; 8];
         let mut worst: f64 = 0.0;
-        let mut count = 0;
-        for j in 0..40_000 {
+        let input = |j: usize| {
             let v = -720.0 + j as f64 * 0.01813;
             let edge = (2 * (j % 97) as i64 - 97) as f64 * 0.5 * std::f64::consts::LN_2;
-            x[j % 8] = match j % 5 {
+            match j % 5 {
                 0 => v,
                 1 => v * 1e-3,
                 2 => edge,
                 3 => -v * 1e-6,
                 _ => v * 0.99,
-            };
-            if j % 8 == 7 {
-                let e = exp(&x);
-                for i in 0..8 {
-                    let want = x[i].exp();
-                    assert!(e[i].is_finite() && e[i] >= 0.0, "{}", x[i]);
-                    worst = worst.max(((e[i] - want) / want).abs());
-                    count += 1;
-                }
             }
-        }
-        assert_eq!(count, 40_000);
+        };
+        in_groups_of_eight(input, |x| {
+            let e = exp(x);
+            for i in 0..8 {
+                let want = x[i].exp();
+                assert!(e[i].is_finite() && e[i] >= 0.0, "{}", x[i]);
+                worst = worst.max(((e[i] - want) / want).abs());
+            }
+        });
         assert!(worst <= 2.0 * f64::EPSILON, "worst {worst:e}");
         let special = [
             -800.0,
@@ -1228,23 +1239,19 @@ mod tests {
     /// coefficient, the reduction or a quadrant's sign would show as 1e-10 or more.
     #[test]
     fn sin_cos_matches_libm() {
-        let mut x = [0.0; 8];
         let mut worst: f64 = 0.0;
-        let mut count = 0;
-        for j in 0..40_000 {
+        let input = |j: usize| {
             let v = (j as f64 - 20_000.0) * 0.2503 + (j % 7) as f64 * std::f64::consts::FRAC_PI_4;
-            x[j % 8] = if j % 1000 == 999 { v * 1e4 } else { v };
-            if j % 8 == 7 {
-                let (s, c) = sin_cos(&x);
-                for i in 0..8 {
-                    let (ws, wc) = x[i].sin_cos();
-                    worst = worst.max((s[i] - ws).abs()).max((c[i] - wc).abs());
-                    assert!(s[i].is_finite() && c[i].is_finite(), "{}", x[i]);
-                    count += 1;
-                }
+            if j % 1000 == 999 { v * 1e4 } else { v }
+        };
+        in_groups_of_eight(input, |x| {
+            let (s, c) = sin_cos(x);
+            for i in 0..8 {
+                let (ws, wc) = x[i].sin_cos();
+                worst = worst.max((s[i] - ws).abs()).max((c[i] - wc).abs());
+                assert!(s[i].is_finite() && c[i].is_finite(), "{}", x[i]);
             }
-        }
-        assert_eq!(count, 40_000);
+        });
         assert!(worst <= 4e-16, "worst {worst:e}");
     }
 }
