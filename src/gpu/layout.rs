@@ -823,7 +823,8 @@ pub const SIM_DIVERGED: u32 = 2;
 /// No series kept.
 pub const SIM_NOT_KEPT: u32 = u32::MAX;
 
-/// [`SimState::phase`]: before the step, its output sample (if due) and controller call.
+/// [`SimState::phase`]: before the step: its controller call, then stage 1, whose evaluation is
+/// also the step's output sample (if due).
 pub const SIM_PHASE_SAMPLE: u32 = 0;
 /// [`SimState::phase`]: the first RK4 stage; the next three follow it.
 pub const SIM_PHASE_K1: u32 = 1;

@@ -231,8 +231,8 @@ impl<'a> FieldStream<'a> {
     }
 
     /// The most derivative evaluations a dispatch may run so that it spans less than a chunk:
-    /// four a step (the RK4 stages; output samples only lengthen a step) over all but two of
-    /// a chunk's steps.
+    /// four a step (the RK4 stages; the output sample is stage 1's evaluation) over all but two
+    /// of a chunk's steps.
     pub fn evaluations_per_chunk(&self) -> u32 {
         let steps = (self.chunk / self.dt).floor() as u32;
         4 * (steps - 2)
