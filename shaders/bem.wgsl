@@ -480,12 +480,23 @@ fn warm_inflow_angle(s: Section, phi0: f32) -> WarmRoot {
     return out;
 }
 
+// One element's solution (`out`) and what the dynamic-inflow filter takes of it: the solve's
+// limited axial induction (averaged into τ₁), its W_qs, and the element's uninduced normal
+// speed V_rel · x_s (averaged into τ₁; `element_load` sets it).
+struct ElementSolve {
+    out: ElementOutput,
+    quasi_steady_a: f32,
+    quasi_steady_induced: vec2<f32>,
+    normal_speed: f32,
+}
+
 // One element's solution for relative wind (vx, vy) at collective pitch `pitch`, warm-started
 // from the previous physical inflow angle `previous` when `warm` (Ning's bracketing when that
 // finds no root, as on the CPU).
 // `skew`: the rotor's skew angle χ₀ and this element's azimuth from the downwind position
-// (`RotorFrame`), used under BEM_SKEWED_WAKE.
-fn solve_element(element: BladeElementGpu, pitch: f32, vx: f32, vy: f32, previous: f32, warm: bool, skew: vec2<f32>) -> ElementOutput {
+// (`RotorFrame`), used under BEM_SKEWED_WAKE. `filtered`: the dynamic-inflow filter's states,
+// whose W the loads use under BEM_DYNAMIC_INFLOW (src/model/bem.rs "Dynamic inflow").
+fn solve_element(element: BladeElementGpu, pitch: f32, vx: f32, vy: f32, previous: f32, warm: bool, skew: vec2<f32>, filtered: InflowState) -> ElementSolve {
     let theta = element.twist + pitch;
     var phi: f32;
     var at: Induction;
@@ -521,19 +532,26 @@ fn solve_element(element: BladeElementGpu, pitch: f32, vx: f32, vy: f32, previou
         out.converged = u32(root.converged);
     }
     // AeroDyn 15's induction limits.
-    var a = clamp(at.a, AXIAL_INDUCTION_RANGE[0], AXIAL_INDUCTION_RANGE[1]);
-    let a_prime = clamp(at.a_prime, TANGENTIAL_INDUCTION_RANGE[0], TANGENTIAL_INDUCTION_RANGE[1]);
-    var coef = at.coefficients;
+    let qs_a = clamp(at.a, AXIAL_INDUCTION_RANGE[0], AXIAL_INDUCTION_RANGE[1]);
+    let qs_a_prime = clamp(at.a_prime, TANGENTIAL_INDUCTION_RANGE[0], TANGENTIAL_INDUCTION_RANGE[1]);
+    var a = qs_a;
+    var a_prime = qs_a_prime;
+    if (bem.flags & BEM_DYNAMIC_INFLOW) != 0u {
+        let filtered_inductions = inflow_inductions(filtered, vx, vy, bem.min_velocity);
+        a = filtered_inductions.x;
+        a_prime = filtered_inductions.y;
+    }
     if (bem.flags & BEM_SKEWED_WAKE) != 0u {
-        // As the CPU (src/model/bem.rs "Skewed wake"): a corrected a sets φ and the polar anew.
-        let skewed = skewed_induction(a, skew.x, element.r / bem.tip_radius, loss, skew.y);
-        if skewed != a {
-            // The root shifted by the triangle's change (the CPU says why).
-            let before = atan2(vx * (1.0 - a), vy * (1.0 + a_prime));
-            a = skewed;
-            phi += atan2(vx * (1.0 - a), vy * (1.0 + a_prime)) - before;
-            coef = polar_coefficients(element.polar, phi - theta);
-        }
+        a = skewed_induction(a, skew.x, element.r / bem.tip_radius, loss, skew.y);
+    }
+    var coef = at.coefficients;
+    // As the CPU (src/model/bem.rs "Skewed wake", "Dynamic inflow"): inductions other than
+    // the solve's set φ and the polar anew, the root shifted by the triangle's change (the
+    // CPU says why).
+    if a != qs_a || a_prime != qs_a_prime {
+        let before = atan2(vx * (1.0 - qs_a), vy * (1.0 + qs_a_prime));
+        phi += atan2(vx * (1.0 - a), vy * (1.0 + a_prime)) - before;
+        coef = polar_coefficients(element.polar, phi - theta);
     }
     let ux = vx * (1.0 - a);
     let uy = vy * (1.0 + a_prime);
@@ -549,7 +567,7 @@ fn solve_element(element: BladeElementGpu, pitch: f32, vx: f32, vy: f32, previou
     out.tangential_force = q * (coef.cl * sn - coef.cd * c);
     out.relative_speed = w;
     out.residual = at.residual;
-    return out;
+    return ElementSolve(out, qs_a, quasi_steady_induced(qs_a, qs_a_prime, vx, vy), 0.0);
 }
 
 // Body → inertial rotation matrix of the pose angles (columns: the rotated unit vectors).
@@ -595,8 +613,9 @@ fn blade_axes_of(input: BemInput, blade: u32) -> BladeAxes {
 // (`free_stream`, which the entry point defines: the sheared profile, or the field where the
 // simulation kernel has one, src/model/wind.rs `FreeStream::velocity_at`) minus its
 // velocity from platform motion and rotor rotation. Returns its solution (warm-started from
-// `previous` when `warm`); its force over the element, body axes, is `element_force`.
-fn element_load(input: BemInput, frame: RotorFrame, axes: BladeAxes, i: u32, previous: f32, warm: bool) -> ElementOutput {
+// `previous` when `warm`, with the filter states `filtered` under BEM_DYNAMIC_INFLOW); its
+// force over the element, body axes, is `element_force`.
+fn element_load(input: BemInput, frame: RotorFrame, axes: BladeAxes, i: u32, previous: f32, warm: bool, filtered: InflowState) -> ElementSolve {
     let element = elements[i];
     let p = bem.apex.xyz + axes.span * element.r;
     let arm = frame.rot * p;
@@ -608,7 +627,9 @@ fn element_load(input: BemInput, frame: RotorFrame, axes: BladeAxes, i: u32, pre
     let vx = dot(v_rel, axes.normal);
     let vy = -dot(v_rel, axes.tangential);
     let skew = vec2<f32>(frame.skew, axes.azimuth - frame.downwind);
-    return solve_element(element, input.rotor.pitch, vx, vy, previous, warm, skew);
+    var sol = solve_element(element, input.rotor.pitch, vx, vy, previous, warm, skew, filtered);
+    sol.normal_speed = dot(v_rel, frame.xs);
+    return sol;
 }
 
 fn element_force(axes: BladeAxes, sol: ElementOutput, dr: f32) -> vec3<f32> {
@@ -624,7 +645,9 @@ struct RotorLoads {
 }
 
 // The sums over a share of a rotor's elements (`rotor_sum`): force and moment about the
-// displaced PRP in body axes, thrust and torque about x_s, blade 1's root sums, Brent counts.
+// displaced PRP in body axes, thrust and torque about x_s, blade 1's root sums, Brent counts,
+// and under BEM_DYNAMIC_INFLOW the sums of the solves' axial induction and of the normal
+// speeds (τ₁'s disc averages, src/model/bem.rs `rotor_loads_with_states`).
 // Every term is a plain sum, so shares add (`rotor_sum_add`) in any grouping.
 struct RotorSum {
     force: vec3<f32>,
@@ -636,6 +659,8 @@ struct RotorSum {
     iterations: u32,
     solved: u32,
     not_converged: u32,
+    disc_axial_induction: f32,
+    disc_normal_speed: f32,
 }
 
 fn rotor_sum_add(a: RotorSum, b: RotorSum) -> RotorSum {
@@ -649,6 +674,8 @@ fn rotor_sum_add(a: RotorSum, b: RotorSum) -> RotorSum {
         a.iterations + b.iterations,
         a.solved + b.solved,
         a.not_converged + b.not_converged,
+        a.disc_axial_induction + b.disc_axial_induction,
+        a.disc_normal_speed + b.disc_normal_speed,
     );
 }
 
@@ -656,17 +683,31 @@ fn rotor_sum_add(a: RotorSum, b: RotorSum) -> RotorSum {
 // `stride` lanes: elements k = first, first + stride, … of the blades × elements (blade
 // k / elements, element k % elements; one lane of one takes them all). Each element's
 // inflow angle goes to `bem_phi` (at `scratch_slot`, which the entry point lays out); with
-// `warm`, the solve starts from the one there (`RotorLoads`' warm start on the CPU).
-fn rotor_sum(input: BemInput, r: u32, warm: bool, first: u32, stride: u32) -> RotorSum {
+// `warm`, the solve starts from the one there (`RotorLoads`' warm start on the CPU). Under
+// BEM_DYNAMIC_INFLOW the loads use the filter's states at the RK4 stage that evaluates at
+// x + h k_prev (dynamic_inflow.wgsl) and each element's W_qs goes to `inflow`.
+fn rotor_sum(input: BemInput, r: u32, warm: bool, first: u32, stride: u32, h: f32) -> RotorSum {
     let frame = rotor_frame(input);
+    let n = bem.blades * bem.elements;
+    let dynamic = (bem.flags & BEM_DYNAMIC_INFLOW) != 0u;
     var sum: RotorSum;
-    for (var k = first; k < bem.blades * bem.elements; k += stride) {
+    for (var k = first; k < n; k += stride) {
         let blade = k / bem.elements;
         let i = k % bem.elements;
         let axes = blade_axes_of(input, blade);
-        let slot = scratch_slot(r, k, bem.blades * bem.elements);
-        let sol = element_load(input, frame, axes, i, bem_phi[slot], warm);
+        let slot = scratch_slot(r, k, n);
+        var filtered: InflowState;
+        if dynamic {
+            filtered = inflow_stage_state(r, k, h, n);
+        }
+        let solve = element_load(input, frame, axes, i, bem_phi[slot], warm, filtered);
+        let sol = solve.out;
         bem_phi[slot] = sol.phi;
+        if dynamic {
+            inflow[inflow_slot(r, k, INFLOW_QUASI_STEADY, n)] = vec4<f32>(solve.quasi_steady_induced, 0.0, 0.0);
+            sum.disc_axial_induction += solve.quasi_steady_a;
+            sum.disc_normal_speed += solve.normal_speed;
+        }
         let element = elements[i];
         let f = element_force(axes, sol, element.dr);
         let p = bem.apex.xyz + axes.span * element.r;
@@ -709,5 +750,5 @@ fn rotor_total(input: BemInput, sum: RotorSum) -> RotorLoads {
 // summed into thrust and torque about x_s and into the wrench about the displaced PRP in
 // inertial axes.
 fn rotor_loads(input: BemInput, r: u32, warm: bool) -> RotorLoads {
-    return rotor_total(input, rotor_sum(input, r, warm, 0u, 1u));
+    return rotor_total(input, rotor_sum(input, r, warm, 0u, 1u, 0.0));
 }

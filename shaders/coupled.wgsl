@@ -90,11 +90,12 @@ fn morison_input(x: StateGpu, time: Time) -> MorisonInput {
 }
 
 // Lane `first` of `stride`'s share of the rotor, mooring and Morison loads of realisation r
-// at state x, time (time, t), under `cmd`, in the CPU's order.
-fn partial_loads(r: u32, time: Time, t: f32, x: StateGpu, cmd: Commands, first: u32, stride: u32) -> Loads {
+// at state x, time (time, t), under `cmd`, in the CPU's order; the aerodynamic states at
+// x + h k_prev (`rotor_sum`).
+fn partial_loads(r: u32, time: Time, t: f32, x: StateGpu, cmd: Commands, first: u32, stride: u32, h: f32) -> Loads {
     let input = bem_input(r, t, x, cmd);
     return Loads(
-        rotor_sum(input, r, true, first, stride),
+        rotor_sum(input, r, true, first, stride, h),
         mooring_sum(r, pose_of(x), true, first, stride),
         morison_sum(morison_frame(morison_input(x, time), r), first, stride),
     );

@@ -25,12 +25,17 @@ fn stage_half_steps(step: u32, stage: u32) -> u32 {
     return 2u * step + select(select(1u, 2u, stage == 4u), 0u, stage == 1u);
 }
 
+// c_s dt of stage `stage`: (0, 1/2, 1/2, 1) dt.
+fn stage_offset(stage: u32, dt: f32) -> f32 {
+    return f32(stage_half_steps(0u, stage)) * 0.5 * dt;
+}
+
 // The state stage `stage` evaluates at: x, then x + c_s dt k_(s-1).
 fn stage_state(x: StateGpu, k_prev: StateGpu, stage: u32, dt: f32) -> StateGpu {
     if stage == 1u {
         return x;
     }
-    return state_axpy(x, f32(stage_half_steps(0u, stage)) * 0.5 * dt, k_prev);
+    return state_axpy(x, stage_offset(stage, dt), k_prev);
 }
 
 // The stage's weight w_s in the final sum.

@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::aero::{Trimmed, aero_only, assert_cpu_only, scenario};
+use common::aero::{Trimmed, aero_only, scenario};
 use common::check::{Worst, largest, zip};
 
 use fowt::cpu::{RunOptions, run};
@@ -193,9 +193,4 @@ fn a_pitch_step_decays_with_oyes_time_constants() {
     let left = (last - target).abs() / (jump - target).abs();
     println!("after 6 τ₁: thrust {last:.1} N, {left:.2e} of the first overshoot left");
     assert!(left < 5e-3, "{left}");
-}
-
-#[test]
-fn the_gpu_refuses_dynamic_inflow() {
-    assert_cpu_only("model.aero.dynamic_inflow", &[]);
 }

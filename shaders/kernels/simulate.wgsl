@@ -305,12 +305,15 @@ fn check_state(s: ptr<function, SimState>, x: StateGpu) {
 
 // What a realisation evaluates next: nothing (it is done, or diverged), an RK4 stage (the
 // first also the step's output sample when one is due), or the last output sample after the
-// last step; at `half_steps` half steps, at state `x`, under `cmd`.
+// last step; at `half_steps` half steps, at state `x`, under `cmd`, with the aerodynamic
+// states at x + h k_prev (dynamic_inflow.wgsl; h = c_s dt, 0 for the first stage and the last
+// sample).
 struct Request {
     kind: u32,
     half_steps: u32,
     x: StateGpu,
     cmd: Commands,
+    h: f32,
 }
 
 const REQUEST_NONE: u32 = 0u;
@@ -354,22 +357,24 @@ fn next_request(s: ptr<function, SimState>) -> Request {
     }
     let step = (*s).step;
     if step == sim.total_steps {
-        return Request(REQUEST_SAMPLE, 2u * step, (*s).x, commands(*s));
+        return Request(REQUEST_SAMPLE, 2u * step, (*s).x, commands(*s), 0.0);
     }
     let stage = (*s).phase;
     let x = stage_state((*s).x, (*s).k_prev, stage, sim.dt);
-    return Request(REQUEST_STAGE, stage_half_steps(step, stage), x, commands(*s));
+    let h = select(stage_offset(stage, sim.dt), 0.0, stage == 1u);
+    return Request(REQUEST_STAGE, stage_half_steps(step, stage), x, commands(*s), h);
 }
 
 // The loads of request `req` of realisation r that fall to lane `first` of `stride`.
 fn request_loads(r: u32, req: Request, first: u32, stride: u32) -> Loads {
     return partial_loads(
-        r, time_at(req.half_steps), seconds(req.half_steps), req.x, req.cmd, first, stride,
+        r, time_at(req.half_steps), seconds(req.half_steps), req.x, req.cmd, first, stride, req.h,
     );
 }
 
 // Realisation r's request `req` completed with the total of its `loads`: the RK4 stage taken
-// (the fourth ends the step) and the sample recorded if it is one's evaluation too.
+// (the fourth ends the step), the dynamic-inflow filter's in the same stage
+// (dynamic_inflow.wgsl), and the sample recorded if it is one's evaluation too.
 fn complete_request(r: u32, s: ptr<function, SimState>, req: Request, loads: Loads) {
     let time = time_at(req.half_steps);
     let ev = derivative(r, time, seconds(req.half_steps), req.x, req.cmd, loads);
@@ -389,6 +394,10 @@ fn complete_request(r: u32, s: ptr<function, SimState>, req: Request, loads: Loa
     }
     (*s).k_prev = ev.dx;
     (*s).k_sum = state_axpy((*s).k_sum, stage_weight(stage), ev.dx);
+    let dynamic = (bem.flags & BEM_DYNAMIC_INFLOW) != 0u;
+    if dynamic {
+        inflow_take_stage(r, stage, req.h, stage_weight(stage), loads.rotor);
+    }
     if stage < 4u {
         (*s).phase = stage + 1u;
         return;
@@ -397,6 +406,12 @@ fn complete_request(r: u32, s: ptr<function, SimState>, req: Request, loads: Loa
     // The azimuth only enters through sin and cos: wrapped, it keeps its f32 digits.
     next.azimuth -= TWO_PI * floor(next.azimuth / TWO_PI);
     check_state(s, next);
+    if (*s).status == SIM_RUNNING && dynamic {
+        let bad = inflow_finish(r, sim.dt);
+        if bad >= 0 {
+            fail(s, SIM_CAUSE_NOT_FINITE, f32(bad), (*s).step + 1u);
+        }
+    }
     if (*s).status == SIM_RUNNING {
         (*s).x = next;
         (*s).step += 1u;

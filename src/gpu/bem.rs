@@ -21,15 +21,15 @@ use crate::gpu::buffers::{
     read_back, staging_for, storage, uniform, workgroups,
 };
 use crate::gpu::constants::{
-    BEM_BINDING, BEM_PHI_BINDING, ELEMENT_OUT_BINDING, ELEMENTS_BINDING, INPUT_BINDING, IO_GROUP,
-    KERNEL_WORKGROUP_SIZE, MODEL_GROUP, OUTPUT_BINDING, POLAR_BINS_BINDING, POLAR_ROWS_BINDING,
-    POLARS_BINDING, TOWER_STATIONS_BINDING,
+    BEM_BINDING, BEM_PHI_BINDING, ELEMENT_OUT_BINDING, ELEMENTS_BINDING, INFLOW_BINDING,
+    INPUT_BINDING, IO_GROUP, KERNEL_WORKGROUP_SIZE, MODEL_GROUP, OUTPUT_BINDING,
+    POLAR_BINS_BINDING, POLAR_ROWS_BINDING, POLARS_BINDING, TOWER_STATIONS_BINDING,
 };
 use crate::gpu::context::{GpuContext, GpuError};
 use crate::gpu::layout::{
-    BEM_AXIAL_DRAG, BEM_HUB_LOSS, BEM_SKEWED_WAKE, BEM_SWIRL, BEM_TANGENTIAL_DRAG, BEM_TIP_LOSS,
-    BEM_TOWER_POTENTIAL, BEM_TOWER_SHADOW, BemInput, BemOutput, BemParams, BladeElementGpu,
-    ElementOutput, PolarGpu, PolarRow,
+    BEM_AXIAL_DRAG, BEM_DYNAMIC_INFLOW, BEM_HUB_LOSS, BEM_SKEWED_WAKE, BEM_SWIRL,
+    BEM_TANGENTIAL_DRAG, BEM_TIP_LOSS, BEM_TOWER_POTENTIAL, BEM_TOWER_SHADOW, BemInput, BemOutput,
+    BemParams, BladeElementGpu, ElementOutput, PolarGpu, PolarRow,
 };
 use crate::model::airfoil::Polar;
 use crate::model::bem::{BRENT_ITERATIONS, MIN_VELOCITY, Rotor};
@@ -225,11 +225,7 @@ pub struct RotorData {
 /// Why the GPU cannot run `rotor`'s aerodynamics, if it cannot: the options whose states
 /// are the CPU's only so far (running without them would be another model).
 pub fn gpu_refusal(rotor: &Rotor) -> Option<&'static str> {
-    if rotor.dynamic_inflow {
-        Some(
-            "model.aero.dynamic_inflow = true runs on the CPU only (the GPU has no filter states yet)",
-        )
-    } else if !rotor.unsteady_airfoils.is_empty() {
+    if !rotor.unsteady_airfoils.is_empty() {
         Some(
             "model.aero.unsteady_airfoil = true runs on the CPU only (the GPU has no HGM states yet)",
         )
@@ -270,7 +266,8 @@ impl RotorData {
                 | flag(rotor.drag_in_tangential_induction, BEM_TANGENTIAL_DRAG)
                 | flag(rotor.skewed_wake, BEM_SKEWED_WAKE)
                 | flag(tower.models.potential, BEM_TOWER_POTENTIAL)
-                | flag(tower.models.shadow, BEM_TOWER_SHADOW),
+                | flag(tower.models.shadow, BEM_TOWER_SHADOW)
+                | flag(rotor.dynamic_inflow, BEM_DYNAMIC_INFLOW),
             hub_radius: rotor.hub_radius as f32,
             tip_radius: rotor.tip_radius as f32,
             precone: rotor.precone as f32,
@@ -365,9 +362,12 @@ impl BemKernel {
         let element_outputs = element_outputs.min(inputs.len());
         let workgroups = check_batch(ctx, inputs.len(), element_outputs * elements_per_rotor)?;
         let device = &ctx.device;
+        // The standalone kernel has no filter states: it gives the quasi-steady loads, as
+        // `bem::rotor_loads` without states does.
         let params = BemParams {
             realisations: inputs.len() as u32,
             element_outputs: element_outputs as u32,
+            flags: self.rotor.params.flags & !BEM_DYNAMIC_INFLOW,
             ..self.rotor.params
         };
         let params_buf = uniform(device, "bem params", &params);
@@ -381,6 +381,8 @@ impl BemKernel {
         );
         // Every element's inflow angle, which the cold-started kernel writes and never reads.
         let phi = output_buffer::<f32>(device, "bem phi", inputs.len() * elements_per_rotor);
+        // The filter states' binding, never read without BEM_DYNAMIC_INFLOW: one value.
+        let inflow = output_buffer::<[f32; 4]>(device, "inflow", 1);
         let pipeline = &self.pipeline;
         let model = bind_group(
             ctx,
@@ -399,6 +401,7 @@ impl BemKernel {
                 entry(OUTPUT_BINDING, &rotor_out),
                 entry(ELEMENT_OUT_BINDING, &element_out),
                 entry(BEM_PHI_BINDING, &phi),
+                entry(INFLOW_BINDING, &inflow),
             ],
         );
         let groups = [(MODEL_GROUP, &model), (IO_GROUP, &io)];

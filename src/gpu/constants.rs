@@ -18,17 +18,19 @@
 
 use crate::channels::{FIXED_CHANNELS, Fixed, TOWER_CHANNELS};
 use crate::gpu::layout::{
-    BEM_AXIAL_DRAG, BEM_HUB_LOSS, BEM_SKEWED_WAKE, BEM_SWIRL, BEM_TANGENTIAL_DRAG, BEM_TIP_LOSS,
-    BEM_TOWER_POTENTIAL, BEM_TOWER_SHADOW, CONTROLLER_CONSTANT_POWER, CONTROLLER_CONSTANT_TORQUE,
-    LINE_INVALID_GEOMETRY, LINE_NOT_CONVERGED, LINE_OK, NO_FIELD, SIM_CAUSE_FIELD_WINDOW,
-    SIM_CAUSE_HEAVE, SIM_CAUSE_MOORING, SIM_CAUSE_NONE, SIM_CAUSE_NOT_FINITE, SIM_CAUSE_PITCH,
-    SIM_CAUSE_ROLL, SIM_CAUSE_ROTOR_SPEED, SIM_CAUSE_SINGULAR, SIM_DIVERGED, SIM_DONE,
-    SIM_NOT_KEPT, SIM_PHASE_K1, SIM_PHASE_SAMPLE, SIM_RUNNING,
+    BEM_AXIAL_DRAG, BEM_DYNAMIC_INFLOW, BEM_HUB_LOSS, BEM_SKEWED_WAKE, BEM_SWIRL,
+    BEM_TANGENTIAL_DRAG, BEM_TIP_LOSS, BEM_TOWER_POTENTIAL, BEM_TOWER_SHADOW,
+    CONTROLLER_CONSTANT_POWER, CONTROLLER_CONSTANT_TORQUE, LINE_INVALID_GEOMETRY,
+    LINE_NOT_CONVERGED, LINE_OK, NO_FIELD, SIM_CAUSE_FIELD_WINDOW, SIM_CAUSE_HEAVE,
+    SIM_CAUSE_MOORING, SIM_CAUSE_NONE, SIM_CAUSE_NOT_FINITE, SIM_CAUSE_PITCH, SIM_CAUSE_ROLL,
+    SIM_CAUSE_ROTOR_SPEED, SIM_CAUSE_SINGULAR, SIM_DIVERGED, SIM_DONE, SIM_NOT_KEPT, SIM_PHASE_K1,
+    SIM_PHASE_SAMPLE, SIM_RUNNING,
 };
 use crate::model::bem::{
     AXIAL_INDUCTION_RANGE, PHI_EPSILON, TANGENTIAL_INDUCTION_RANGE, WARM_HALF_WIDTHS,
 };
-use crate::model::coupled::{MECHANICAL_LEN, SYSTEM_DOFS};
+use crate::model::coupled::{ELEMENT_STATES, MECHANICAL_LEN, SYSTEM_DOFS};
+use crate::model::dynamic_inflow::{MAX_DISC_INDUCTION, MAX_TAU1, MIN_DISC_SPEED, OYE_COUPLING};
 use crate::model::skew::PITT_PETERS;
 use crate::model::tower_influence::{FAR_CLEARANCE, MAX_SHADOW_DEFICIT, NEAR_CLEARANCE};
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI, TAU};
@@ -92,6 +94,13 @@ pub const SERIES_BINDING: u32 = 4;
 pub const LINE_OUT_BINDING: u32 = 8;
 /// [`IO_GROUP`]: `bem_phi`, every element's inflow angle (the BEM's warm start).
 pub const BEM_PHI_BINDING: u32 = 9;
+/// [`IO_GROUP`]: `inflow`, the dynamic-inflow filter's states and RK4 sums per element
+/// (`shaders/dynamic_inflow.wgsl`; one unused value with the option off).
+pub const INFLOW_BINDING: u32 = 10;
+
+/// The dynamic-inflow filter's blocks per element in `inflow`: the state (W_red, W), the RK4
+/// stages' weighted sum and the last stage's derivative of it, the evaluation's W_qs.
+pub const INFLOW_BLOCKS: usize = 4;
 
 /// [`ENVIRONMENT_GROUP`]: `seas`, one `SeaGpu` per realisation.
 pub const SEAS_BINDING: u32 = 0;
@@ -235,6 +244,7 @@ pub fn table() -> Vec<Constant> {
         BEM_SKEWED_WAKE,
         BEM_TOWER_POTENTIAL,
         BEM_TOWER_SHADOW,
+        BEM_DYNAMIC_INFLOW,
         SIM_RUNNING,
         SIM_DONE,
         SIM_DIVERGED,
@@ -282,6 +292,7 @@ pub fn table() -> Vec<Constant> {
         SERIES_BINDING,
         LINE_OUT_BINDING,
         BEM_PHI_BINDING,
+        INFLOW_BINDING,
         SEAS_BINDING,
         WAVE_COMPONENTS_BINDING,
         WINDS_BINDING,
@@ -296,11 +307,18 @@ pub fn table() -> Vec<Constant> {
         // (src/model/coupled.rs).
         MECHANICAL_LEN,
         SYSTEM_DOFS,
+        ELEMENT_STATES,
+        INFLOW_BLOCKS,
         // BEM (src/model/bem.rs).
         PHI_EPSILON,
         WARM_HALF_WIDTHS,
         AXIAL_INDUCTION_RANGE,
         TANGENTIAL_INDUCTION_RANGE,
+        // Dynamic inflow (src/model/dynamic_inflow.rs).
+        OYE_COUPLING,
+        MAX_DISC_INDUCTION,
+        MIN_DISC_SPEED,
+        MAX_TAU1,
         // Skewed wake (src/model/skew.rs).
         PITT_PETERS,
         // Tower influence (src/model/tower_influence.rs).

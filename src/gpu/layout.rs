@@ -343,7 +343,7 @@ pub struct BemParams {
     pub element_outputs: u32,
     /// [`BEM_TIP_LOSS`] | [`BEM_HUB_LOSS`] | [`BEM_SWIRL`] | [`BEM_AXIAL_DRAG`] |
     /// [`BEM_TANGENTIAL_DRAG`] | [`BEM_SKEWED_WAKE`] | [`BEM_TOWER_POTENTIAL`] |
-    /// [`BEM_TOWER_SHADOW`].
+    /// [`BEM_TOWER_SHADOW`] | [`BEM_DYNAMIC_INFLOW`].
     pub flags: u32,
     /// Padding.
     pub _pad0: u32,
@@ -385,6 +385,10 @@ pub const BEM_SKEWED_WAKE: u32 = 32;
 pub const BEM_TOWER_POTENTIAL: u32 = 64;
 /// [`BemParams::flags`]: Powles' tower shadow.
 pub const BEM_TOWER_SHADOW: u32 = 128;
+/// [`BemParams::flags`]: Øye's dynamic inflow, the loads from the filter states of
+/// `shaders/dynamic_inflow.wgsl` (the ensemble kernel only: the standalone kernel gives the
+/// quasi-steady loads, as `bem::rotor_loads` without states).
+pub const BEM_DYNAMIC_INFLOW: u32 = 256;
 
 /// One blade element, f32 ([`BladeElement`](crate::model::bem::BladeElement)).
 #[repr(C)]

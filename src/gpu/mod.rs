@@ -39,7 +39,10 @@ pub const WAVES_WGSL: &str = include_str!("../../shaders/waves.wgsl");
 pub const MORISON_WGSL: &str = include_str!("../../shaders/morison.wgsl");
 /// `shaders/airfoil.wgsl`: polar interpolation.
 pub const AIRFOIL_WGSL: &str = include_str!("../../shaders/airfoil.wgsl");
-/// `shaders/bem.wgsl`: the BEM model functions (needs [`AIRFOIL_WGSL`]).
+/// `shaders/dynamic_inflow.wgsl`: Øye's dynamic-inflow filter and its states on the device.
+pub const DYNAMIC_INFLOW_WGSL: &str = include_str!("../../shaders/dynamic_inflow.wgsl");
+/// `shaders/bem.wgsl`: the BEM model functions (needs [`AIRFOIL_WGSL`],
+/// [`DYNAMIC_INFLOW_WGSL`]).
 pub const BEM_WGSL: &str = include_str!("../../shaders/bem.wgsl");
 /// `shaders/hydrostatics.wgsl`: `buoyancy` and its data (model group).
 pub const HYDROSTATICS_WGSL: &str = include_str!("../../shaders/hydrostatics.wgsl");
@@ -110,7 +113,7 @@ pub fn morison_source() -> String {
 
 /// The standalone BEM kernel.
 pub fn bem_source() -> String {
-    shader_source(&[AIRFOIL_WGSL, BEM_WGSL, kernels::BEM])
+    shader_source(&[AIRFOIL_WGSL, DYNAMIC_INFLOW_WGSL, BEM_WGSL, kernels::BEM])
 }
 
 /// The standalone buoyancy kernel.
@@ -133,6 +136,7 @@ pub fn wind_kernel_source() -> String {
 pub fn simulation_source(entry: &str) -> String {
     shader_source(&[
         AIRFOIL_WGSL,
+        DYNAMIC_INFLOW_WGSL,
         BEM_WGSL,
         CATENARY_WGSL,
         WAVES_WGSL,

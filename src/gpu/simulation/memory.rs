@@ -1,6 +1,7 @@
 //! Device memory per realisation: what one realisation occupies on the device (its series,
 //! kept for a few realisations only, not counted), a full field's two chunk slots included.
 
+use crate::gpu::constants::INFLOW_BLOCKS;
 use crate::gpu::layout::{
     ChannelStats, FieldGpu, LineOutput, SeaGpu, SimState, TurningMeta, WaveComponentGpu, WindGpu,
 };
@@ -30,4 +31,12 @@ pub fn memory_per_realisation(
         + size_of::<WindGpu>()
         + wind_samples * size_of::<f32>()
         + size_of::<FieldGpu>()
+}
+
+/// Device bytes one realisation adds with `model.aero.dynamic_inflow` on
+/// (`shaders/dynamic_inflow.wgsl`'s `inflow`): [`INFLOW_BLOCKS`] vec4 per blade element (the
+/// filter's four states, their RK4 sum and last derivative, the element's W_qs), 3 264 B for
+/// the NREL 5 MW's 51 elements; none with the option off.
+pub fn dynamic_inflow_bytes(blade_elements: usize) -> usize {
+    blade_elements * INFLOW_BLOCKS * size_of::<[f32; 4]>()
 }

@@ -62,15 +62,15 @@ mod upload;
 
 pub use budget::{HARDWARE_STEPS_PER_DISPATCH, trips_per_evaluation};
 pub use decomposition::{Decomposition, LOADS_BYTES, REQUEST_BYTES};
-pub use memory::memory_per_realisation;
+pub use memory::{dynamic_inflow_bytes, memory_per_realisation};
 
 use crate::ensemble::{Prepared, Raw, Runner, RunnerError};
 use crate::gpu::buffers::{
     bind_group, compute_pipeline_with, encode_dispatches, entry, workgroups,
 };
 use crate::gpu::constants::{
-    BEM_PHI_BINDING, ENVIRONMENT_GROUP, IO_GROUP, LINE_OUT_BINDING, MAX_CHANNELS, MAX_LINES,
-    MODEL_GROUP, SERIES_BINDING, STATES_BINDING, STATS_BINDING, TURNING_BINDING,
+    BEM_PHI_BINDING, ENVIRONMENT_GROUP, INFLOW_BINDING, IO_GROUP, LINE_OUT_BINDING, MAX_CHANNELS,
+    MAX_LINES, MODEL_GROUP, SERIES_BINDING, STATES_BINDING, STATS_BINDING, TURNING_BINDING,
     TURNING_META_BINDING,
 };
 use crate::gpu::context::{GpuContext, GpuError};
@@ -294,6 +294,7 @@ impl Simulator {
             // So that a dispatch spans less than a chunk (`advance`).
             params.evaluations = params.evaluations.min(fields.evaluations_per_chunk());
         }
+        let inflow = upload::inflow_start(batch, &sys);
         let upload = Batch {
             scenario,
             sys: &sys,
@@ -302,6 +303,7 @@ impl Simulator {
             seas: &sea_data,
             winds: &winds,
             kept,
+            inflow: &inflow,
         };
         let readback = self.dispatch(&upload, &mut fields, batch)?;
         Ok(readback::collect(scenario, &params, &readback))
@@ -358,6 +360,7 @@ impl Simulator {
                 entry(SERIES_BINDING, &out.series),
                 entry(LINE_OUT_BINDING, &out.line_out),
                 entry(BEM_PHI_BINDING, &out.bem_phi),
+                entry(INFLOW_BINDING, &out.inflow),
             ],
         );
         self.advance(

@@ -12,9 +12,9 @@ use crate::gpu::buffers::{
 use crate::gpu::catenary::gpu_lines;
 use crate::gpu::constants::{
     CONTROLLER_BINDING, ENVIRONMENT_GROUP, FATIGUE_CHANNELS_BINDING, FIELD_SAMPLES_BINDING,
-    FIELDS_BINDING, HYDROSTATICS_BINDING, LINES_BINDING, MODEL_GROUP, MOORING_BINDING,
-    MORISON_BINDING, SIM_BINDING, SPAR_SECTIONS_BINDING, STRIPS_BINDING, WIND_SAMPLES_BINDING,
-    WINDS_BINDING,
+    FIELDS_BINDING, HYDROSTATICS_BINDING, INFLOW_BLOCKS, LINES_BINDING, MODEL_GROUP,
+    MOORING_BINDING, MORISON_BINDING, SIM_BINDING, SPAR_SECTIONS_BINDING, STRIPS_BINDING,
+    WIND_SAMPLES_BINDING, WINDS_BINDING,
 };
 use crate::gpu::context::{GpuContext, GpuError};
 use crate::gpu::hydrostatics::spar_sections;
@@ -42,6 +42,8 @@ pub(super) struct Batch<'b> {
     pub seas: &'b SeaData,
     pub winds: &'b [WindSeries],
     pub kept: usize,
+    /// [`inflow_start`].
+    pub inflow: &'b [[f32; 4]],
 }
 
 /// The environment group and the field buffers the host rewrites as the run goes on.
@@ -76,6 +78,7 @@ pub(super) struct Outputs {
     pub series: wgpu::Buffer,
     pub line_out: wgpu::Buffer,
     pub bem_phi: wgpu::Buffer,
+    pub inflow: wgpu::Buffer,
 }
 
 impl MassGpu {
@@ -241,6 +244,25 @@ pub(super) fn initial_state(p: &Prepared, keep_slot: Option<usize>) -> SimState 
     }
 }
 
+/// The dynamic-inflow filter's start on the device (`shaders/dynamic_inflow.wgsl`'s
+/// `inflow`, realisation-major): each realisation's `elements` filter states from its
+/// prepared state (the trim's settled ones, [`coupled::settle_aero`]), zero RK4 sums and
+/// W_qs; one unused value without dynamic inflow.
+pub(super) fn inflow_start(batch: &[Prepared], sys: &System) -> Vec<[f32; 4]> {
+    let elements = sys.rotor.num_blades * sys.rotor.elements.len();
+    if !sys.rotor.dynamic_inflow {
+        return vec![[0.0; 4]];
+    }
+    let mut out = vec![[0.0; 4]; batch.len() * INFLOW_BLOCKS * elements];
+    for (r, p) in batch.iter().enumerate() {
+        for k in 0..elements {
+            let state = coupled::inflow_state(&p.state, k).to_array();
+            out[r * INFLOW_BLOCKS * elements + k] = state.map(|v| v as f32);
+        }
+    }
+    out
+}
+
 impl Simulator {
     /// The model group: every load model's data, the simulation parameters and the list of
     /// fatigue channels.
@@ -353,6 +375,7 @@ impl Simulator {
                 n * b.sys.mooring.lines.len(),
             ),
             bem_phi: output_buffer::<f32>(device, "bem phi", n * elements),
+            inflow: readable_storage(device, "inflow", b.inflow),
         })
     }
 }
