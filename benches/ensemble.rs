@@ -12,11 +12,11 @@
 //! `FOWT_BENCH_BACKENDS=cpu1,cpu,gpu` (default all three) what runs: `gpu` is the adapter's
 //! default decomposition (`Decomposition::for_adapter`), `gpu-thread:8` one invocation per
 //! realisation, 8 per workgroup, `gpu-workgroup:64` a workgroup of 64 lanes per realisation.
-//! `FOWT_BENCH_MODELS=rigid,tower,field` (default `rigid`) runs each case on the rigid
+//! `FOWT_BENCH_MODELS=rigid,tower,field,dynamic_inflow` (default `rigid`) runs each case on the rigid
 //! structure in the hub-point wind, with the flexible tower (`[model.dofs]` tower modes 1 and
 //! 2 fore-aft and side-to-side on), and in the full-field wind (`wind.kind = "field"`, the
 //! default grid, generated per realisation; on the GPU streamed in chunks of the default
-//! `GpuSettings`), in one run.
+//! `GpuSettings`), and with Øye's dynamic inflow (`model.aero.dynamic_inflow`), in one run.
 //! Each case runs once: an ensemble is long enough to average out the machine's noise.
 
 mod common;
@@ -62,6 +62,7 @@ fn load_case(seconds: f64, model: &str) -> Scenario {
                 .map(|d| format!("model.dofs.{d}=true")),
         ),
         "field" => sets.push("wind.kind=field".into()),
+        "dynamic_inflow" => sets.push("model.aero.dynamic_inflow=true".into()),
         other => panic!("FOWT_BENCH_MODELS: unknown model {other}"),
     }
     scenario::load(Path::new("scenarios/oc3_hywind.toml"), &sets).expect("load case")
