@@ -4,7 +4,7 @@
 //! realisations of the OC3 turbine trimmed at rated wind (the filter's states start settled,
 //! uploaded from the trim) in IEC class B turbulence, whose gusts move the blade pitch and
 //! the induction the filter lags (issue 16, "CPU–GPU parity on lavapipe for every new state
-//! and option").
+//! and option"), and before them the filter's states themselves after one step.
 //!
 //! Fails under `CI=true` without an adapter (tests/common); `FOWT_PARITY_SEED` repeats a run.
 
@@ -14,8 +14,11 @@ use common::check::{Worst, largest, smallest, zip};
 use common::{DECOMPOSITIONS, RuntimeDir, context, seed};
 use fowt::backend::{self, Backend, Choice};
 use fowt::cpu::CpuRunner;
-use fowt::ensemble::{self, Realisation};
+use fowt::ensemble::{self, Prepared, Realisation, prepare_batch};
 use fowt::gpu::simulation::Simulator;
+use fowt::model::coupled::{self, Inputs, System, Workspace};
+use fowt::model::dynamic_inflow::{TimeConstants, tau1};
+use fowt::model::rk4;
 use fowt::output::{Record, Status};
 use fowt::scenario::{self, Scenario};
 use std::path::Path;
@@ -95,6 +98,110 @@ const PARITY: f64 = 1e-3;
 /// of the range (the dynamic run's loads leave the quasi-steady run's within seconds).
 const EFFECT_MARGIN: f64 = 10.0;
 
+/// The filter states of prepared realisation `p` after one RK4 step on the CPU, under the
+/// prepared controller's commands (the controller first acts at the second step, as in
+/// src/cpu/mod.rs `simulate`), and the bound of [`one_step_filter_states`] for it.
+fn cpu_step(p: &Prepared) -> (coupled::State, f64) {
+    let sys = System::new(&p.scenario);
+    let mut ws = Workspace::new(&sys);
+    let inputs = Inputs {
+        sea: &p.sea,
+        wind: &p.wind,
+        generator_torque: p.controller.torque,
+        pitch: p.controller.pitch,
+        rotor_locked: false,
+    };
+    let dt = p.scenario.simulation.dt;
+    coupled::derivative(&sys, &inputs, 0.0, &p.state, &mut ws).expect("CPU derivative");
+    let loads = &ws.rotor;
+    let t1 = tau1(
+        sys.rotor.tip_radius,
+        loads.disc_axial_induction,
+        loads.disc_normal_speed,
+    );
+    let fastest = TimeConstants::new(t1, 1.0).tau2;
+    let w_qs = largest(
+        "CPU |W_qs|",
+        loads
+            .elements
+            .iter()
+            .flat_map(|e| e.quasi_steady_induced.map(f64::abs)),
+    );
+    let bound = W_QS_ERROR * w_qs * dt / fastest;
+    let x1 = rk4::step(&p.state, 0.0, dt, |t, x| {
+        coupled::derivative(&sys, &inputs, t, x, &mut ws)
+    })
+    .expect("CPU step");
+    (x1, bound)
+}
+
+/// The f32 BEM's error on W_qs at the worst element, relative to the largest |W_qs|: the
+/// elements next to the tip, where Prandtl's factor makes a steep in φ and φ's f32 solve
+/// (to ~1e-5 rad, tests/gpu_parity_bem.rs) moves a by up to ~1e-4 of itself; 3e-4 leaves a
+/// factor of 3 on that, 5–7 on the measured error below.
+const W_QS_ERROR: f64 = 3e-4;
+
+/// The filter states themselves after one step of dt = 0.05 s from the trimmed start (settled
+/// at the trim's mean wind, so the step's change is the filter's answer to the turbulence at
+/// t = 0): each element's four states on the GPU against the CPU's step. Bound: 4 ulp (f32)
+/// of the largest |state| (the uploaded start's rounding) plus W_QS_ERROR of the largest
+/// |W_qs| carried over the step at the filter's fastest rate, dt / τ₂ at the tip
+/// (τ₂ = 0.13 τ₁): 5–8e-5 m/s against a largest change of 1.7–2.7e-3 m/s, so a filter
+/// integrated wrongly (another τ, a lost stage, W_qs of the wrong stage), off by the order
+/// of the change, fails. Measured: 1.2–1.3e-5 m/s (seeds 7, 11, 12345; the axial W of an element next
+/// to the tip), both decompositions.
+fn one_step_filter_states(sim: &Simulator, seed: u64) {
+    let s = load_case(
+        seed,
+        &["model.aero.dynamic_inflow=true", "simulation.duration=0.05"],
+    );
+    let indices: Vec<u64> = (0..REALISATIONS).collect();
+    let batch: Vec<Prepared> = prepare_batch(&s, &indices)
+        .into_iter()
+        .map(|p| p.expect("prepares"))
+        .collect();
+    let gpu = sim.final_inflow_states(&batch).expect("GPU run");
+    let cpu: Vec<(coupled::State, coupled::State, f64)> = batch
+        .iter()
+        .map(|p| {
+            let (x1, bound) = cpu_step(p);
+            (p.state, x1, bound)
+        })
+        .collect();
+    let elements = 3 * 17;
+    let states = |x: &coupled::State, k: usize| coupled::inflow_state(x, k).to_array();
+    let largest_change = largest(
+        "CPU filter-state change over the step",
+        cpu.iter().flat_map(|(x0, x1, _)| {
+            (0..elements).flat_map(move |k| {
+                zip("states", states(x1, k), states(x0, k)).map(|(a, b)| (a - b).abs())
+            })
+        }),
+    );
+    let largest_value = largest(
+        "CPU |filter state|",
+        cpu.iter()
+            .flat_map(|(_, x1, _)| (0..elements).flat_map(move |k| states(x1, k).map(f64::abs))),
+    );
+    let carried = largest("bounds", cpu.iter().map(|c| c.2));
+    let bound = carried + 4.0 * f32::EPSILON as f64 * largest_value;
+    assert!(
+        largest_change > 5.0 * bound,
+        "the step's change {largest_change:.3e} m/s is not above the bound {bound:.3e}"
+    );
+    let mut worst = Worst::new("one step filter states, m/s (realisation, element, state)");
+    for (r, (g, (_, x1, _))) in zip("realisations", &gpu, &cpu).enumerate() {
+        assert_eq!(g.len(), elements, "GPU filter states of realisation {r}");
+        for (k, gk) in g.iter().enumerate() {
+            for (j, (a, b)) in zip("states", gk, states(x1, k)).enumerate() {
+                worst.compare(*a, b, 1.0, (r, k, j));
+            }
+        }
+    }
+    println!("{worst}, bound {bound:.3e} (largest change {largest_change:.3e} m/s)");
+    worst.assert_within(bound);
+}
+
 #[test]
 fn dynamic_inflow_trajectories_match_the_cpu() {
     let _runtime = RuntimeDir::set("gpu_parity_inflow");
@@ -112,8 +219,10 @@ fn dynamic_inflow_trajectories_match_the_cpu() {
     let quasi = run(&CpuRunner, &load_case(seed, &[]));
     for d in DECOMPOSITIONS {
         println!("{d}");
+        let sim = Simulator::with_decomposition(&ctx, d);
+        one_step_filter_states(&sim, seed);
         let started = std::time::Instant::now();
-        let gpu = run(&Simulator::with_decomposition(&ctx, d), &dynamic);
+        let gpu = run(&sim, &dynamic);
         println!("GPU {:.1} s wall", started.elapsed().as_secs_f64());
         for channel in CHANNELS {
             let parity = difference("GPU vs CPU", channel, &gpu, &cpu);

@@ -69,9 +69,9 @@ use crate::gpu::buffers::{
     bind_group, compute_pipeline_with, encode_dispatches, entry, workgroups,
 };
 use crate::gpu::constants::{
-    BEM_PHI_BINDING, ENVIRONMENT_GROUP, INFLOW_BINDING, IO_GROUP, LINE_OUT_BINDING, MAX_CHANNELS,
-    MAX_LINES, MODEL_GROUP, SERIES_BINDING, STATES_BINDING, STATS_BINDING, TURNING_BINDING,
-    TURNING_META_BINDING,
+    BEM_PHI_BINDING, ENVIRONMENT_GROUP, INFLOW_BINDING, INFLOW_BLOCKS, IO_GROUP, LINE_OUT_BINDING,
+    MAX_CHANNELS, MAX_LINES, MODEL_GROUP, SERIES_BINDING, STATES_BINDING, STATS_BINDING,
+    TURNING_BINDING, TURNING_META_BINDING,
 };
 use crate::gpu::context::{GpuContext, GpuError};
 use crate::gpu::layout::SimParams;
@@ -250,6 +250,41 @@ impl Simulator {
         let Some(first) = batch.first() else {
             return Ok(Vec::new());
         };
+        let (params, readback) = self.run_device(batch, keep)?;
+        Ok(readback::collect(&first.scenario, &params, &readback))
+    }
+
+    /// The dynamic-inflow filter's states ([`InflowState::to_array`], blade-major) of each
+    /// realisation of `batch` (one device batch, none kept) at the end of its run: the
+    /// parity tests compare them with the CPU's (tests/gpu_parity_inflow.rs). Empty without
+    /// `model.aero.dynamic_inflow`.
+    ///
+    /// [`InflowState::to_array`]: crate::model::dynamic_inflow::InflowState::to_array
+    pub fn final_inflow_states(&self, batch: &[Prepared]) -> Result<Vec<Vec<[f64; 4]>>, GpuError> {
+        let Some(first) = batch.first() else {
+            return Ok(Vec::new());
+        };
+        let rotor = &System::new(&first.scenario).rotor;
+        if !rotor.dynamic_inflow {
+            return Ok(Vec::new());
+        }
+        let (_, readback) = self.run_device(batch, &vec![false; batch.len()])?;
+        let elements = rotor.num_blades * rotor.elements.len();
+        let per = INFLOW_BLOCKS * elements;
+        Ok(readback
+            .inflow
+            .chunks(per)
+            .map(|r| r[..elements].iter().map(|x| x.map(f64::from)).collect())
+            .collect())
+    }
+
+    /// [`Simulator::run_batch`]'s device run: its parameters and what came back.
+    fn run_device(
+        &self,
+        batch: &[Prepared],
+        keep: &[bool],
+    ) -> Result<(SimParams, Readback), GpuError> {
+        let first = &batch[0];
         let scenario = &first.scenario;
         let sys = System::new(scenario);
         let lines = sys.mooring.lines.len();
@@ -306,7 +341,7 @@ impl Simulator {
             inflow: &inflow,
         };
         let readback = self.dispatch(&upload, &mut fields, batch)?;
-        Ok(readback::collect(scenario, &params, &readback))
+        Ok((params, readback))
     }
 }
 

@@ -28,6 +28,8 @@ pub(super) struct Readback {
     pub turning: Vec<f32>,
     pub meta: Vec<TurningMeta>,
     pub series: Vec<f32>,
+    /// The dynamic-inflow filter's buffer (`upload::inflow_start`'s layout).
+    pub inflow: Vec<[f32; 4]>,
 }
 
 impl Simulator {
@@ -35,12 +37,13 @@ impl Simulator {
     pub(super) fn read(&self, out: &Outputs) -> Result<Readback, GpuError> {
         let ctx = &self.ctx;
         let mut encoder = ctx.device.create_command_encoder(&Default::default());
-        let [states, stats, turning, meta, series] = [
+        let [states, stats, turning, meta, series, inflow] = [
             &out.states,
             &out.stats,
             &out.turning,
             &out.meta,
             &out.series,
+            &out.inflow,
         ]
         .map(|b| staging_for(&ctx.device, &mut encoder, b));
         ctx.queue.submit([encoder.finish()]);
@@ -50,6 +53,7 @@ impl Simulator {
             turning: read_back(ctx, &turning)?,
             meta: read_back(ctx, &meta)?,
             series: read_back(ctx, &series)?,
+            inflow: read_back(ctx, &inflow)?,
         })
     }
 }
