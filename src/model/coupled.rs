@@ -689,10 +689,13 @@ mod tests {
         let s = oc3();
         let (env, current) = (s.environment, s.current);
         let wind = Wind::Hub(WindSeries::steady(8.0));
-        let mut sea = Sea::regular(6.0, 10.0, 0.0, env.water_depth, env.gravity, current);
+        let sea = Sea::regular(6.0, 10.0, 0.0, env.water_depth, env.gravity, current);
         // The same evaluation with finite inputs succeeds, so the failures below are the NaNs'.
         assert_eq!(failure(&s, &sea, &wind), None);
-        sea.components[0].amplitude = f64::NAN;
+        // Rebuilt through `Sea::new`, which derives the per-sea constants from the components.
+        let mut components = sea.components.clone();
+        components[0].amplitude = f64::NAN;
+        let sea = Sea::new(env.water_depth, env.gravity, components, current);
         let cause = failure(&s, &sea, &wind).expect("a NaN wave fails");
         assert!(cause.starts_with("Morison: load is not finite"), "{cause}");
         let still = Sea::still(env.water_depth, env.gravity);
