@@ -50,7 +50,7 @@ use crate::gpu::morison_source;
 use crate::model::Environment;
 use crate::model::frame::Motion;
 use crate::model::morison::Morison;
-use crate::model::waves::{CurrentProfile, Sea, WaveComponent};
+use crate::model::waves::{ComponentConstants, CurrentProfile, Sea, WaveComponent};
 use nalgebra::Matrix6;
 use std::f64::consts::{PI, TAU};
 
@@ -76,7 +76,8 @@ pub fn wave_components(sea: &Sea, time_quantum: f64) -> Vec<WaveComponentGpu> {
     let mut out: Vec<WaveComponentGpu> = sea
         .components
         .iter()
-        .map(|c| WaveComponentGpu::new(sea, c, time_quantum, scales))
+        .zip(sea.component_constants())
+        .map(|(c, k)| WaveComponentGpu::new(sea, c, &k, time_quantum, scales))
         .collect();
     let key = |c: &WaveComponentGpu| {
         if c.skip_depth.is_nan() {
@@ -90,10 +91,15 @@ pub fn wave_components(sea: &Sea, time_quantum: f64) -> Vec<WaveComponentGpu> {
 }
 
 impl WaveComponentGpu {
-    /// Component `c` of `sea`, with time quantum τ = `time_quantum` (s) and the sea's
-    /// `surface_scales`.
-    pub fn new(sea: &Sea, c: &WaveComponent, time_quantum: f64, scales: [f64; 3]) -> Self {
-        let e2 = (-2.0 * c.k * sea.depth).exp();
+    /// Component `c` of `sea` with its constants `k` ([`Sea::component_constants`]), time
+    /// quantum τ = `time_quantum` (s) and the sea's `surface_scales`.
+    pub fn new(
+        sea: &Sea,
+        c: &WaveComponent,
+        k: &ComponentConstants,
+        time_quantum: f64,
+        scales: [f64; 3],
+    ) -> Self {
         let turns = (c.omega * time_quantum / TAU).rem_euclid(1.0);
         // Saturates at 2⁶⁴ − 1 if the product rounds up to 2⁶⁴: an error of 2⁻⁶⁴ turn.
         let fixed = (turns * 2f64.powi(64)) as u64;
@@ -103,12 +109,12 @@ impl WaveComponentGpu {
             phase: ((c.phase + PI).rem_euclid(TAU) - PI) as f32,
             cos_direction: c.direction.cos() as f32,
             sin_direction: c.direction.sin() as f32,
-            e2: e2 as f32,
-            velocity_amplitude: (c.omega * c.amplitude / (1.0 - e2)) as f32,
-            pressure_amplitude: (sea.gravity * c.amplitude / (1.0 + e2)) as f32,
+            e2: k.e2 as f32,
+            velocity_amplitude: k.velocity_amplitude as f32,
+            pressure_amplitude: k.pressure_amplitude as f32,
             turns_hi: (fixed >> 32) as u32,
             turns_lo: fixed as u32,
-            skip_depth: skip_depth(sea, c, e2, scales) as f32,
+            skip_depth: skip_depth(sea, c, k.e2, scales) as f32,
         }
     }
 }

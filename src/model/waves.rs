@@ -788,6 +788,31 @@ impl Derived {
     }
 }
 
+/// A component's depth-independent constants, as the wave sum derives them once per sea
+/// (`Terms`): `e^{−2kh}` and the amplitudes `ω a / (1 − e^{−2kh})` of the velocity and
+/// `g a / (1 + e^{−2kh})` of the dynamic pressure (the depth factors' denominators folded in).
+/// The GPU's component records take them from here (src/gpu/morison.rs).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ComponentConstants {
+    /// `e^{−2kh}`.
+    pub e2: f64,
+    /// `ω a / (1 − e^{−2kh})`, m/s.
+    pub velocity_amplitude: f64,
+    /// `g a / (1 + e^{−2kh})`, m²/s² (pressure over density).
+    pub pressure_amplitude: f64,
+}
+
+impl Sea {
+    /// [`ComponentConstants`] of each component, in the order of `components`.
+    pub fn component_constants(&self) -> impl ExactSizeIterator<Item = ComponentConstants> + '_ {
+        self.derived.terms.iter().map(|t| ComponentConstants {
+            e2: t.e2,
+            velocity_amplitude: t.vel[2],
+            pressure_amplitude: t.pressure,
+        })
+    }
+}
+
 /// One component's constants: the sine and cosine of its heading, the amplitudes of
 /// [`Sea::kinematics`] with the depth factors' denominators `1 ∓ e^{−2kh}` folded in, and the
 /// weight rᵢ of the skipped-term bound.
