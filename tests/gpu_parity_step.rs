@@ -115,10 +115,13 @@ fn one_step(sim: &Simulator, seed: u64) {
 /// the smooth models: at rated wind the controller's switches (region 3 at 1° of pitch, the
 /// torque's rate limit) are discontinuous in the generator speed, so a realisation whose
 /// speed reaches one within rounding takes it a step apart on the two sides; the worst of
-/// 64 turbulent realisations then carries that step's torque difference (seed
-/// 1797877442190926301: PtfmPitch 1.12e-3, the same on main before and after the field's
-/// streaming, bit for bit; the smooth 8 m/s case of tests/gpu_parity_structure.rs stays
-/// ≤ 4.5e-5).
+/// 64 turbulent realisations then carries that step's torque difference. Seed
+/// 1797877442190926301 (the same before and after the field's streaming, bit for bit):
+/// realisation 3's generator torque, ramping at its 15 kN·m/s rate limit at t ≈ 35 s, leads
+/// by one step (0.75 kN·m) on the GPU; the pitch then differs by 0.03°, and PtfmPitch's
+/// error grows from 1e-5 at 37 s to 1.12e-3 at 49.5 s (`fowt ensemble` of the case on both
+/// backends, realisation 3 kept). The smooth 8 m/s case of tests/gpu_parity_structure.rs
+/// stays ≤ 4.5e-5.
 fn trajectories(sim: &Simulator, seed: u64) {
     let s = load_case(60.0, 0.1, seed);
     let (gpu, cpu) = both(sim, &s);
