@@ -17,6 +17,7 @@ use crate::model::coupled;
 use crate::model::morison::{AdditionalLoads, MorisonCoefficients};
 use crate::model::rigid_body::{Drivetrain, MassProperties, Topside};
 use crate::model::spar::Spar;
+use crate::model::structure::blade::FlexibleBlades;
 use crate::model::structure::drivetrain::Torsion;
 use crate::model::structure::tower::FlexibleTower;
 use crate::model::unsteady_airfoil::{HgmAirfoil, UnsteadyCoefficients};
@@ -151,6 +152,8 @@ pub struct Scenario {
     pub drivetrain: Drivetrain,
     /// The flexible tower's modes of `[model.dofs]`; `None` for the rigid tower.
     pub tower: Option<FlexibleTower>,
+    /// The flexible blades' modes of `[model.dofs]`; `None` for rigid blades.
+    pub blades: Option<FlexibleBlades>,
     /// The drivetrain's torsion of `[model.dofs] drivetrain`; `None` for a rigid shaft.
     pub torsion: Option<Torsion>,
     /// The ensemble study of the `[ensemble]` section, if any.
@@ -203,6 +206,7 @@ pub fn build(
         environment.gravity,
     )?;
     let torsion = structure::torsion(&c, &f, &turbine_file)?;
+    let blades = structure::flexible_blades(&c, &f, &turbine_file, &rotor)?;
     let controller = data::controller(&c, &f.turbine.controller)?;
     let simulation_spec = simulation(&c, &f.simulation)?;
     let reference_rotor_speed = controller.reference_speed / drivetrain.gearbox_ratio;
@@ -220,6 +224,7 @@ pub fn build(
         topside,
         drivetrain,
         tower,
+        blades,
         torsion,
         spar: data::spar(&c, &f.platform.geometry, &environment)?,
         morison: data::morison(&c, &f.platform.hydrodynamics)?,

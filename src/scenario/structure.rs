@@ -1,5 +1,6 @@
 //! Step 4 for the flexible structure: the `[model.dofs]` switches and the turbine's
-//! `[structure]` data built into the coupled model's flexible tower and drivetrain torsion.
+//! `[structure]` data built into the coupled model's flexible tower, flexible blades and
+//! drivetrain torsion.
 
 use super::checks::Checker;
 use super::error::ScenarioError;
@@ -8,25 +9,17 @@ use crate::model::bem::Rotor;
 use crate::model::frame::Vec3;
 use crate::model::rigid_body::Drivetrain;
 use crate::model::structure::beam::{self, StructureFile};
+use crate::model::structure::blade::{BladeDofs, FlexibleBlades, MAX_BLADES};
 use crate::model::structure::drivetrain::Torsion;
 use crate::model::structure::tower::{FlexibleTower, TopMasses, TowerDofs};
 use std::path::{Path, PathBuf};
 
-/// The tower DOFs of `[model.dofs]`; the DOFs the coupled model does not have yet refused.
-fn tower_dofs(c: &Checker, d: &DofsFile) -> Result<TowerDofs, ScenarioError> {
-    for (on, name) in [(d.flap1, "flap1"), (d.flap2, "flap2"), (d.edge1, "edge1")] {
-        if on {
-            return c.fail(
-                &format!("model.dofs.{name}"),
-                "the coupled model has no blade DOFs yet (only the linearised structural \
-                 model of tests/structure_modes.rs has them): set it false",
-            );
-        }
-    }
-    Ok(TowerDofs {
+/// The tower DOFs of `[model.dofs]`.
+fn tower_dofs(d: &DofsFile) -> TowerDofs {
+    TowerDofs {
         fore_aft: [d.tower_fa1, d.tower_fa2],
         side_to_side: [d.tower_ss1, d.tower_ss2],
-    })
+    }
 }
 
 /// The structure file named by the turbine's `[structure]`, its path and the tower named
@@ -86,7 +79,7 @@ pub(super) fn flexible_tower(
     drivetrain: &Drivetrain,
     gravity: f64,
 ) -> Result<Option<FlexibleTower>, ScenarioError> {
-    let dofs = tower_dofs(c, &f.model.dofs)?;
+    let dofs = tower_dofs(&f.model.dofs);
     if !dofs.any() {
         return Ok(None);
     }
@@ -137,4 +130,33 @@ pub(super) fn flexible_tower(
     };
     let dir = path.parent().unwrap_or(Path::new("."));
     FlexibleTower::new(&tower, dir, &masses, dofs, gravity).map(Some)
+}
+
+/// The flexible blades of the scenario, `None` when every blade DOF is off.
+pub(super) fn flexible_blades(
+    c: &Checker,
+    f: &ScenarioFile,
+    turbine_file: &Path,
+    rotor: &Rotor,
+) -> Result<Option<FlexibleBlades>, ScenarioError> {
+    let d = &f.model.dofs;
+    let dofs = BladeDofs {
+        flap: [d.flap1, d.flap2],
+        edge: d.edge1,
+    };
+    if !dofs.any() {
+        return Ok(None);
+    }
+    if rotor.num_blades > MAX_BLADES {
+        return c.fail(
+            "model.dofs",
+            format!(
+                "the blade DOFs are for at most {MAX_BLADES} blades, the rotor has {}",
+                rotor.num_blades
+            ),
+        );
+    }
+    let (file, path) = structure_file(c, f, turbine_file, "blade DOFs")?;
+    let dir = path.parent().unwrap_or(Path::new("."));
+    FlexibleBlades::new(&file.blade, dir, rotor, dofs).map(Some)
 }

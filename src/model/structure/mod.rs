@@ -9,9 +9,11 @@
 //! - [`system`]: the linearised structural model of the land-based turbine and its natural
 //!   modes;
 //! - [`tower`]: the flexible tower's modes in the coupled model of the floating turbine;
+//! - [`blade`]: the flexible blades' flap and edge modes in the coupled model;
 //! - [`drivetrain`]: the drivetrain's torsion DOF in the coupled model.
 
 pub mod beam;
+pub mod blade;
 pub mod drivetrain;
 pub mod floating;
 pub mod generalised;
