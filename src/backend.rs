@@ -58,7 +58,7 @@ pub struct Opened {
 
 /// Opens the runner of `choice` for `scenario`: `gpu` fails with the adapter's error or the
 /// scenario's reason the GPU cannot run it ([`bem::gpu_refusal`]: the rotor's unsteady
-/// aerodynamics; full wind fields run on both), `auto` falls back to the CPU and names the
+/// aerodynamics; and the flexible blades; full wind fields run on both), `auto` falls back to the CPU and names the
 /// reason.
 pub fn open(choice: &Choice, scenario: &Scenario) -> Result<Opened, GpuError> {
     let threads = rayon::current_num_threads();
@@ -66,7 +66,12 @@ pub fn open(choice: &Choice, scenario: &Scenario) -> Result<Opened, GpuError> {
         runner: Box::new(CpuRunner),
         description: format!("{why}running on the CPU with {threads} threads"),
     };
-    let refusal = bem::gpu_refusal(&scenario.rotor).map(String::from);
+    let refusal = bem::gpu_refusal(&scenario.rotor)
+        .or(scenario.blades.is_some().then_some(
+            "model.dofs.flap1/flap2/edge1 (the flexible blades) run on the CPU only (the GPU \
+             has no blade DOFs yet)",
+        ))
+        .map(String::from);
     match (choice.backend, refusal) {
         (Backend::Cpu, _) => Ok(cpu("backend cpu: ".into())),
         (Backend::Gpu, Some(why)) => Err(GpuError::Model(why)),

@@ -142,15 +142,38 @@ pub fn channels(lines: usize) -> Vec<Channel> {
     out
 }
 
+/// The flexible blades' channels (ElastoDyn names and units), written after the tower's when
+/// the scenario has blade DOFs: blade 1's tip deflection out of and in the coned rotor plane
+/// (OoPDefl1 and IPDefl1, the same as TipDxc1 and TipDyc1 in ElastoDyn) and its three modal
+/// coordinates.
+pub const BLADE_CHANNELS: [&str; 7] = [
+    "OoPDefl1", "IPDefl1", "TipDxc1", "TipDyc1", "Q_BF1", "Q_BF2", "Q_BE1",
+];
+
 /// [`channels`] followed by [`TOWER_CHANNELS`] when `flexible_tower`.
 pub fn with_tower(lines: usize, flexible_tower: bool) -> Vec<Channel> {
+    with_flexible(lines, flexible_tower, false)
+}
+
+/// [`channels`] followed by [`TOWER_CHANNELS`] when `flexible_tower` and [`BLADE_CHANNELS`]
+/// when `flexible_blades`.
+pub fn with_flexible(lines: usize, flexible_tower: bool, flexible_blades: bool) -> Vec<Channel> {
     let mut out = channels(lines);
+    let metres = |names: &[&str]| -> Vec<Channel> {
+        names
+            .iter()
+            .map(|n| Channel {
+                name: n.to_string(),
+                unit: "m",
+                fatigue: false,
+            })
+            .collect()
+    };
     if flexible_tower {
-        out.extend(TOWER_CHANNELS.iter().map(|n| Channel {
-            name: n.to_string(),
-            unit: "m",
-            fatigue: false,
-        }));
+        out.extend(metres(&TOWER_CHANNELS));
+    }
+    if flexible_blades {
+        out.extend(metres(&BLADE_CHANNELS));
     }
     out
 }

@@ -223,11 +223,6 @@ fn platform_decay_periods_barely_move_with_the_flexible_tower() {
 
 #[test]
 fn dofs_the_coupled_model_lacks_are_refused_by_name() {
-    for name in ["flap1", "flap2", "edge1"] {
-        let set = format!("model.dofs.{name}=true");
-        let err = load(&[&set]).expect_err("refused").to_string();
-        assert!(err.contains(&format!("model.dofs.{name}")), "{err}");
-    }
     let err = load(&["model.dofs.tower_fa3=true"])
         .expect_err("an unknown DOF is refused")
         .to_string();

@@ -28,6 +28,7 @@ use crate::model::divergence;
 use crate::model::frame::{Pose, Vec3};
 use crate::model::rk4;
 use crate::model::structural::{self, Spin};
+use crate::model::structure::blade::{BLADE_MODES, BladeFrame, FlexibleBlades};
 use crate::model::wind::{FreeStream, Wind};
 use crate::output::{Record, Status};
 use crate::scenario::Scenario;
@@ -232,14 +233,18 @@ fn push_outputs(
         speed,
         pitch: inputs.pitch,
     };
-    let root = structural::blade_root_moments(
+    let specific = nacelle.pose.rotation.transpose() * (gravity - apex_acceleration);
+    let mut root = structural::blade_root_moments(
         &sys.rotor,
         &sys.topside.blade,
         &ws.rotor,
         &state,
         0,
-        &(nacelle.pose.rotation.transpose() * (gravity - apex_acceleration)),
+        &specific,
     );
+    if let Some(blades) = &sys.blades {
+        flexible_root_moments(sys, blades, ws, x, &state, &specific, &mut root);
+    }
     let (momentum, spin_up) =
         coupled::spin(sys, x, last.rotor_acceleration, last.generator_acceleration);
     let spin = Spin {
@@ -318,9 +323,57 @@ fn push_outputs(
         v[at + 1] = top.y;
         v[at + 2..at + 6].copy_from_slice(&q);
     }
+    if let Some(blades) = &sys.blades {
+        let (qb, _) = coupled::blade_states(x);
+        let q1 = &qb[..BLADE_MODES];
+        let [out_of_plane, in_plane] = blades.tip_deflection(q1, inputs.pitch);
+        let at = FIXED_CHANNELS + 2 * lines + if sys.tower.is_some() { 6 } else { 0 };
+        v[at..at + 4].copy_from_slice(&[out_of_plane, in_plane, out_of_plane, in_plane]);
+        v[at + 4..at + 7].copy_from_slice(q1);
+    }
     for (column, value) in record.columns.iter_mut().zip(v) {
         column.push(value);
     }
+}
+
+/// Adds to blade 1's rigid root moments `root` the flexible blade's terms (ElastoDyn's
+/// RootMxb1/RootMyb1 sum the aerodynamic, gravity and inertial loads of the deflected blade
+/// at the root): the aerodynamic forces at the deflected elements (`Σ u_e × f_e dr`) and the
+/// modal inertia, the deflected masses' weight and inertial load and their centrifugal load
+/// ([`FlexibleBlades::root_moment`]), turned into the pitched blade frame.
+fn flexible_root_moments(
+    sys: &System,
+    blades: &FlexibleBlades,
+    ws: &Workspace,
+    x: &State,
+    state: &RotorState,
+    specific: &Vec3,
+    root: &mut structural::RootMoments,
+) {
+    let (qb, _) = coupled::blade_states(x);
+    let frame = BladeFrame::new(&sys.rotor, 0, state.azimuth, state.pitch);
+    let axes = sys.rotor.blade_axes(state.azimuth);
+    let n = sys.rotor.elements.len();
+    let aero: Vec3 = ws.rotor.elements[..n]
+        .iter()
+        .zip(&sys.rotor.elements)
+        .zip(&ws.deflection[..n])
+        .map(|((sol, e), d)| {
+            let f = axes.normal * sol.normal_force + axes.tangential * sol.tangential_force;
+            d.offset.cross(&f) * e.dr
+        })
+        .sum();
+    let modal = blades.root_moment(
+        &frame,
+        &sys.rotor.shaft_axis(),
+        state.speed,
+        specific,
+        &qb[..BLADE_MODES],
+        &ws.last.blade_acceleration[..BLADE_MODES],
+    );
+    let moment = aero + modal;
+    root.edgewise += moment.dot(&frame.x);
+    root.flapwise += moment.dot(&frame.y);
 }
 
 /// The free stream averaged over every blade element's inertial position at (t, x), the

@@ -904,6 +904,20 @@ pub struct AeroStates<'a> {
     /// The unsteady airfoil's, for the elements whose polar has an [`HgmAirfoil`] (module
     /// docs, "Unsteady airfoil").
     pub airfoil: Option<&'a [HgmState]>,
+    /// The flexible blades' deflection at each element (body axes of the rotor's frame):
+    /// each element sits at its deflected position and its deflection velocity enters the
+    /// relative wind (the aeroelastic damping of [`crate::model::structure::blade`]).
+    pub deflection: Option<&'a [ElementDeflection]>,
+}
+
+/// A blade element's elastic displacement and its velocity relative to the rotor's frame,
+/// body axes.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ElementDeflection {
+    /// Displacement from the undeflected position, m.
+    pub offset: Vec3,
+    /// Its rate, m/s.
+    pub velocity: Vec3,
 }
 
 /// [`rotor_loads`] with each element's loads from its aerodynamic states where `states`
@@ -931,10 +945,18 @@ pub fn rotor_loads_with_states(
         let axes = rotor.blade_axes(psi);
         let spin = xs.cross(&axes.span) * state.speed;
         for (i, element) in rotor.elements.iter().enumerate() {
-            let p = rotor.apex + axes.span * element.r;
+            let deflection = states.deflection.map(|d| d[blade * n + i]);
+            let arm = match deflection {
+                Some(d) => axes.span * element.r + d.offset,
+                None => axes.span * element.r,
+            };
+            let p = rotor.apex + arm;
             let wind = inflow.velocity_at(&motion.pose.point(&p));
             let wind = rotor.tower.disturbed_wind(p, wind, motion);
-            let v_rel = to_body * (wind - motion.point_velocity(&p)) - spin * element.r;
+            let mut v_rel = to_body * (wind - motion.point_velocity(&p)) - spin * element.r;
+            if let Some(d) = deflection {
+                v_rel -= d.velocity;
+            }
             let vx = v_rel.dot(&axes.normal);
             let vy = -v_rel.dot(&axes.tangential);
             let inputs = ElementInputs {
@@ -963,7 +985,7 @@ pub fn rotor_loads_with_states(
             force += f;
             moment += p.cross(&f);
             thrust += f.dot(&xs);
-            torque += (axes.span * element.r).cross(&f).dot(&xs);
+            torque += arm.cross(&f).dot(&xs);
             disc_a += sol.quasi_steady_a;
             disc_speed += v_rel.dot(&xs);
             out.elements[blade * n + i] = sol;

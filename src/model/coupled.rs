@@ -25,6 +25,14 @@
 //! move with the deflected tower top, and the platform's six equations and the tower's four
 //! are solved together, one 10 × 10 mass matrix per evaluation.
 //!
+//! With the flexible blades ([`crate::model::structure::blade`]) the state carries each
+//! blade's flap 1, flap 2 and edge 1 coordinates and rates from [`BLADE`] on, after the
+//! aerodynamic blocks (so the GPU's mechanical state is unchanged; 18 numbers more for every
+//! run, zero and constant with the blade DOFs off): each BEM element sits at its deflected
+//! position with its deflection velocity in the relative wind, and the platform's six
+//! equations, the tower's four and the blades' nine are solved together, one 19 × 19 mass
+//! matrix per evaluation. With the blade DOFs off the evaluation is today's, bit for bit.
+//!
 //! With dynamic inflow ([`crate::model::dynamic_inflow`], `model.aero.dynamic_inflow`) the
 //! state carries each blade element's four filter states from [`INFLOW`] on: the BEM's loads
 //! use them ([`bem::rotor_loads_with_states`]) and their derivative is Øye's filter of the
@@ -40,7 +48,7 @@
 //! 600 s design case, 2.01 s against 1.97 s, outputs bit-identical).
 
 use crate::model::Environment;
-use crate::model::bem::{self, Rotor, RotorLoads, RotorState};
+use crate::model::bem::{self, ElementDeflection, Rotor, RotorLoads, RotorState};
 use crate::model::catenary::{self, CatenaryError, Mooring, MooringLoads};
 use crate::model::dynamic_inflow::{self, InflowState, TimeConstants};
 use crate::model::frame::{Motion, Pose, Vec3, Wrench};
@@ -48,6 +56,9 @@ use crate::model::hydrostatics;
 use crate::model::morison::{self, AdditionalLoads, Morison};
 use crate::model::rigid_body::{self, Drivetrain, MassProperties, Topside};
 use crate::model::spar::Spar;
+use crate::model::structure::blade::{
+    BLADE_COORDINATES, BLADE_MODES, BladeFrame, FlexibleBlades, MAX_BLADES,
+};
 use crate::model::structure::drivetrain::{self, Torsion};
 use crate::model::structure::tower::{FlexibleTower, TOWER_MODES};
 use crate::model::unsteady_airfoil::{HgmState, SectionInputs};
@@ -80,10 +91,17 @@ pub const AERO_ELEMENTS: usize = 3 * 17;
 /// blade-major); zero and constant with `model.aero.unsteady_airfoil` off and for elements
 /// whose polar has no unsteady data.
 pub const AIRFOIL: usize = INFLOW + ELEMENT_STATES * AERO_ELEMENTS;
+/// Index of the blades' modal coordinates (blade-major: flap 1, flap 2, edge 1 of blade 1,
+/// then blade 2 …, m); zero and constant with the blade DOFs off.
+pub const BLADE: usize = AIRFOIL + ELEMENT_STATES * AERO_ELEMENTS;
+/// Index of the blades' modal rates.
+pub const BLADE_RATE: usize = BLADE + BLADE_COORDINATES;
 /// Number of continuous states.
-pub const STATE_LEN: usize = AIRFOIL + ELEMENT_STATES * AERO_ELEMENTS;
+pub const STATE_LEN: usize = BLADE_RATE + BLADE_COORDINATES;
 /// DOFs solved together each evaluation: the platform's six and the tower's modes.
 pub const SYSTEM_DOFS: usize = 6 + TOWER_MODES;
+/// DOFs solved together with the blade DOFs on: [`SYSTEM_DOFS`] and the blades' modes.
+pub const FLEXIBLE_DOFS: usize = SYSTEM_DOFS + BLADE_COORDINATES;
 /// Index of the first Euler angle.
 pub const ANGLES: usize = 3;
 /// Index of the PRP velocity.
@@ -108,6 +126,14 @@ pub fn tower_states(x: &State) -> ([f64; TOWER_MODES], [f64; TOWER_MODES]) {
     (
         std::array::from_fn(|a| x[TOWER + a]),
         std::array::from_fn(|a| x[TOWER_RATE + a]),
+    )
+}
+
+/// The blades' modal coordinates and rates of a state (blade-major).
+pub fn blade_states(x: &State) -> ([f64; BLADE_COORDINATES], [f64; BLADE_COORDINATES]) {
+    (
+        std::array::from_fn(|a| x[BLADE + a]),
+        std::array::from_fn(|a| x[BLADE_RATE + a]),
     )
 }
 
@@ -184,6 +210,8 @@ pub struct System {
     pub tower: Option<FlexibleTower>,
     /// The drivetrain's torsion spring and damper, `None` for the rigid shaft.
     pub torsion: Option<Torsion>,
+    /// The flexible blades, `None` for rigid ones.
+    pub blades: Option<FlexibleBlades>,
 }
 
 impl System {
@@ -203,6 +231,7 @@ impl System {
             shear_exponent: s.wind.shear_exponent,
             tower: s.tower.clone(),
             torsion: s.torsion,
+            blades: s.blades.clone(),
         }
     }
 
@@ -246,6 +275,11 @@ pub struct Evaluation {
     pub generator_acceleration: f64,
     /// Tower modal accelerations, m/s² (zero for the rigid tower).
     pub tower_acceleration: [f64; TOWER_MODES],
+    /// Blade modal accelerations, m/s² (zero for rigid blades).
+    pub blade_acceleration: [f64; BLADE_COORDINATES],
+    /// Blade modal forces `Q − C q̇ − K* q` (N; zero for rigid blades): zero at the blades'
+    /// static equilibrium under the evaluation's loads.
+    pub blade_forces: [f64; BLADE_COORDINATES],
 }
 
 /// Scratch space of the derivative: the load models' buffers, the mooring warm start and
@@ -264,6 +298,8 @@ pub struct Workspace {
     pub inflow: Vec<InflowState>,
     /// The unsteady airfoil states of the evaluation (empty with the option off).
     pub airfoil: Vec<HgmState>,
+    /// The blade elements' deflections of the evaluation (empty for rigid blades).
+    pub deflection: Vec<ElementDeflection>,
 }
 
 /// The rotor's blade elements where `on`, else 0: the length of a workspace's aerodynamic
@@ -291,6 +327,7 @@ impl Workspace {
             last: Evaluation::default(),
             inflow: vec![InflowState::default(); aero_elements(sys, sys.rotor.dynamic_inflow)],
             airfoil: vec![HgmState::default(); aero_elements(sys, unsteady_airfoil(sys))],
+            deflection: vec![ElementDeflection::default(); aero_elements(sys, sys.blades.is_some())],
         }
     }
 }
@@ -362,9 +399,14 @@ pub fn derivative(
     for (k, s) in ws.airfoil.iter_mut().enumerate() {
         *s = airfoil_state(x, k);
     }
+    let (qb, rate_b) = blade_states(x);
+    if let Some(blades) = &sys.blades {
+        element_deflections(sys, blades, x, inputs.pitch, &mut ws.deflection);
+    }
     let states = bem::AeroStates {
         inflow: dynamic_inflow.then_some(ws.inflow.as_slice()),
         airfoil: airfoil.then_some(ws.airfoil.as_slice()),
+        deflection: sys.blades.is_some().then_some(ws.deflection.as_slice()),
     };
     bem::rotor_loads_with_states(
         &sys.rotor,
@@ -443,12 +485,44 @@ pub fn derivative(
     loads.force -= inertial.force;
     loads.moment -= inertial.moment + gyroscopic + shaft * spin_up;
     let mass = sys.structure.mass_matrix(r) + hydro.added_mass;
-    let (acceleration, angular_acceleration, tower_acceleration) = match &sys.tower {
-        None => {
+    let mut blade_acceleration = [0.0; BLADE_COORDINATES];
+    let mut blade_forces = [0.0; BLADE_COORDINATES];
+    let (acceleration, angular_acceleration, tower_acceleration) = match (&sys.tower, &sys.blades)
+    {
+        (tower, Some(blades)) => {
+            let rotor = (x[ROTOR_SPEED], rotor_acceleration);
+            let terms = BladeTerms::new(sys, blades, ws, r, rotor, (x[AZIMUTH], inputs.pitch), &qb, &rate_b);
+            loads.moment += (r * terms.shift).cross(&Vec3::new(0.0, 0.0, -g));
+            let tower_forces = match tower {
+                Some(tower) => {
+                    let (shift, _) = tower.moments_of(&q);
+                    loads.moment += (r * shift).cross(&Vec3::new(0.0, 0.0, -g));
+                    let modal = tower.generalised_forces(
+                        &ws.rotor.wrench,
+                        &shaft_moment,
+                        pose,
+                        &omega,
+                        g,
+                        &q,
+                    );
+                    let restoring = tower.restoring(&q, &rate);
+                    std::array::from_fn(|a| modal[a] + restoring[a])
+                }
+                None => [0.0; TOWER_MODES],
+            };
+            let system = (tower.as_ref(), blades, &terms);
+            let (a, alpha, tower_acceleration, blades_acceleration) =
+                blade_accelerations(system, &mass, r, &loads, &tower_forces)
+                    .ok_or(Failure::Singular)?;
+            blade_acceleration = blades_acceleration;
+            blade_forces = terms.forces;
+            (a, alpha, tower_acceleration)
+        }
+        (None, None) => {
             let (a, alpha) = rigid_body::accelerations(&mass, &loads).ok_or(Failure::Singular)?;
             (a, alpha, [0.0; TOWER_MODES])
         }
-        Some(tower) => {
+        (Some(tower), None) => {
             let (shift, _) = tower.moments_of(&q);
             loads.moment += (r * shift).cross(&Vec3::new(0.0, 0.0, -g));
             let modal =
@@ -465,6 +539,8 @@ pub fn derivative(
         rotor_acceleration,
         generator_acceleration,
         tower_acceleration,
+        blade_acceleration,
+        blade_forces,
     };
 
     let mut dx = [0.0; STATE_LEN];
@@ -482,6 +558,8 @@ pub fn derivative(
     dx[TWIST_RATE] = rotor_acceleration - generator_acceleration;
     dx[TOWER..TOWER + TOWER_MODES].copy_from_slice(&rate);
     dx[TOWER_RATE..TOWER_RATE + TOWER_MODES].copy_from_slice(&tower_acceleration);
+    dx[BLADE..BLADE + BLADE_COORDINATES].copy_from_slice(&rate_b);
+    dx[BLADE_RATE..BLADE_RATE + BLADE_COORDINATES].copy_from_slice(&blade_acceleration);
     if dynamic_inflow {
         inflow_derivative(&sys.rotor, &ws.rotor, &ws.inflow, &mut dx);
     }
@@ -592,33 +670,66 @@ pub fn spin(sys: &System, x: &State, rotor: f64, generator: f64) -> (f64, f64) {
     }
 }
 
-/// Fixed-point iterations of [`settle_tower`]: the modal loads depend on the deflection only
+/// Fixed-point iterations of [`settle_structure`]: the modal loads depend on the deflection only
 /// through the rotor's displacement, so each iteration gains about the ratio of the rotor's
 /// aerodynamic stiffness to the tower's (< 1e-2); three leave < 1e-6 of the deflection.
 const SETTLE_ITERATIONS: usize = 3;
 
-/// State `x` with the tower deflected statically under the loads of (t, x) at rest (modal
-/// rates zero): `q ← q + K⁻¹ r`, r the modal equations' residual with the evaluation's
-/// accelerations ([`FlexibleTower::static_step`]). The start of a run, so that the tower does
-/// not ring from a release undeflected under the rotor's thrust and weight.
-pub fn settle_tower(sys: &System, inputs: &Inputs, t: f64, x: &State) -> Result<State, Failure> {
+/// State `x` with the tower and the blades deflected statically under the loads of (t, x)
+/// at rest (modal rates zero): the tower's `q ← q + K⁻¹ r`, r the modal equations' residual
+/// with the evaluation's accelerations ([`FlexibleTower::static_step`]), each blade's
+/// `q ← q + K*⁻¹ Q*`, Q* its modal forces net of the elastic ones
+/// ([`Evaluation::blade_forces`], K* with the centrifugal and gravity terms). The start of a
+/// run, so that the structure does not ring from a release undeflected under the rotor's
+/// thrust, its weight and the spin.
+pub fn settle_structure(
+    sys: &System,
+    inputs: &Inputs,
+    t: f64,
+    x: &State,
+) -> Result<State, Failure> {
     let mut x = *x;
-    let Some(tower) = &sys.tower else {
+    if sys.tower.is_none() && sys.blades.is_none() {
         return Ok(x);
-    };
+    }
     let mut ws = Workspace::new(sys);
     x[TOWER_RATE..TOWER_RATE + TOWER_MODES].fill(0.0);
+    x[BLADE_RATE..BLADE_RATE + BLADE_COORDINATES].fill(0.0);
     for _ in 0..SETTLE_ITERATIONS {
         derivative(sys, inputs, t, &x, &mut ws)?;
         let to_body = motion(&x).pose.rotation.transpose();
-        let last = &ws.last;
-        let step = tower.static_step(
-            &(to_body * last.acceleration),
-            &(to_body * last.angular_acceleration),
-            &last.tower_acceleration,
-        );
-        for (a, dq) in step.iter().enumerate() {
-            x[TOWER + a] += dq;
+        let last = ws.last;
+        if let Some(tower) = &sys.tower {
+            let step = tower.static_step(
+                &(to_body * last.acceleration),
+                &(to_body * last.angular_acceleration),
+                &last.tower_acceleration,
+            );
+            for (a, dq) in step.iter().enumerate() {
+                x[TOWER + a] += dq;
+            }
+        }
+        if let Some(blades) = &sys.blades {
+            let gravity = to_body * Vec3::new(0.0, 0.0, -sys.environment.gravity);
+            let shaft = sys.rotor.shaft_axis();
+            for k in 0..blades.num_blades {
+                let frame = BladeFrame::new(&sys.rotor, k, x[AZIMUTH], inputs.pitch);
+                let mut stiffness =
+                    blades.effective_stiffness(&frame, &shaft, x[ROTOR_SPEED], &gravity);
+                for (m, on) in blades.enabled.iter().enumerate() {
+                    if !on {
+                        stiffness[(m, m)] = 1.0;
+                    }
+                }
+                let at = BLADE_MODES * k;
+                let residual = nalgebra::Vector3::from_column_slice(
+                    &last.blade_forces[at..at + BLADE_MODES],
+                );
+                let step = stiffness.lu().solve(&residual).unwrap_or_default();
+                for m in 0..BLADE_MODES {
+                    x[BLADE + at + m] += step[m];
+                }
+            }
         }
     }
     Ok(x)
@@ -653,6 +764,162 @@ fn flexible_accelerations(
         Vec3::new(x[0], x[1], x[2]),
         Vec3::new(x[3], x[4], x[5]),
         std::array::from_fn(|a| x[6 + a]),
+    ))
+}
+
+/// Writes each blade element's deflection and its rate (body axes of the rotor's frame) in
+/// state `x` into `out` (blade-major, as [`RotorLoads::elements`]).
+fn element_deflections(
+    sys: &System,
+    blades: &FlexibleBlades,
+    x: &State,
+    pitch: f64,
+    out: &mut [ElementDeflection],
+) {
+    let (q, rate) = blade_states(x);
+    let n = sys.rotor.elements.len();
+    for k in 0..blades.num_blades {
+        let frame = BladeFrame::new(&sys.rotor, k, x[AZIMUTH], pitch);
+        let at = BLADE_MODES * k;
+        let modes = at..at + BLADE_MODES;
+        let offsets = blades.element_deflections(&frame, &q[modes.clone()]);
+        let velocities = blades.element_deflections(&frame, &rate[modes]);
+        for (d, (offset, velocity)) in out[k * n..(k + 1) * n]
+            .iter_mut()
+            .zip(offsets.zip(velocities))
+        {
+            *d = ElementDeflection { offset, velocity };
+        }
+    }
+}
+
+/// The blades' terms of one evaluation (module docs of
+/// [`crate::model::structure::blade`]), body axes.
+struct BladeTerms {
+    /// `S_m` of each blade's modes.
+    first: [[Vec3; BLADE_MODES]; MAX_BLADES],
+    /// `H_m` about the PRP.
+    angular: [[Vec3; BLADE_MODES]; MAX_BLADES],
+    /// `Q_m − C q̇ − K* q`.
+    forces: [f64; BLADE_COORDINATES],
+    /// `Σ S_m q_m`, the deflected masses' first moment.
+    shift: Vec3,
+}
+
+impl BladeTerms {
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        sys: &System,
+        blades: &FlexibleBlades,
+        ws: &Workspace,
+        rotation: &crate::model::frame::Mat3,
+        rotor: (f64, f64),
+        (azimuth, pitch): (f64, f64),
+        q: &[f64; BLADE_COORDINATES],
+        rate: &[f64; BLADE_COORDINATES],
+    ) -> Self {
+        let gravity = rotation.transpose() * Vec3::new(0.0, 0.0, -sys.environment.gravity);
+        let shaft = sys.rotor.shaft_axis();
+        let n = sys.rotor.elements.len();
+        let zero = [Vec3::zeros(); BLADE_MODES];
+        let mut out = Self {
+            first: [zero; MAX_BLADES],
+            angular: [zero; MAX_BLADES],
+            forces: [0.0; BLADE_COORDINATES],
+            shift: Vec3::zeros(),
+        };
+        for k in 0..blades.num_blades {
+            let frame = BladeFrame::new(&sys.rotor, k, azimuth, pitch);
+            let at = BLADE_MODES * k;
+            let modes = at..at + BLADE_MODES;
+            out.first[k] = blades.first_moments(&frame);
+            out.angular[k] = blades.angular_moments(&frame, &sys.rotor.apex);
+            let elements = ws.rotor.elements[k * n..(k + 1) * n]
+                .iter()
+                .zip(&sys.rotor.elements)
+                .map(|(sol, e)| ([sol.normal_force, sol.tangential_force], e.dr));
+            let forces = blades.generalised_forces(
+                &frame,
+                &shaft,
+                &gravity,
+                rotor,
+                elements,
+                pitch,
+                &q[modes.clone()],
+                &rate[modes],
+            );
+            out.forces[at..at + BLADE_MODES].copy_from_slice(&forces);
+            for m in 0..BLADE_MODES {
+                out.shift += out.first[k][m] * q[at + m];
+            }
+        }
+        out
+    }
+}
+
+/// Solves the platform's six equations, the tower's four and the blades' nine together:
+/// [`flexible_accelerations`]'s matrix with the blades' block `M`, their coupling
+/// `[R S; R H]` to the platform and `t_a·S + ω_a·(H − top × S)` to the tower (module docs
+/// of [`crate::model::structure::blade`]); a rigid tower's rows are the identity.
+fn blade_accelerations(
+    (tower, blades, terms): (Option<&FlexibleTower>, &FlexibleBlades, &BladeTerms),
+    platform_mass: &nalgebra::Matrix6<f64>,
+    rotation: &crate::model::frame::Mat3,
+    loads: &crate::model::frame::Wrench,
+    tower_forces: &[f64; TOWER_MODES],
+) -> Option<(
+    Vec3,
+    Vec3,
+    [f64; TOWER_MODES],
+    [f64; BLADE_COORDINATES],
+)> {
+    let mut mass = nalgebra::SMatrix::<f64, FLEXIBLE_DOFS, FLEXIBLE_DOFS>::identity();
+    mass.fixed_view_mut::<6, 6>(0, 0).copy_from(platform_mass);
+    if let Some(tower) = tower {
+        let coupling = tower.coupling(rotation);
+        mass.fixed_view_mut::<6, TOWER_MODES>(0, 6)
+            .copy_from(&coupling);
+        mass.fixed_view_mut::<TOWER_MODES, 6>(6, 0)
+            .copy_from(&coupling.transpose());
+        mass.fixed_view_mut::<TOWER_MODES, TOWER_MODES>(6, 6)
+            .copy_from(&tower.mass);
+    }
+    for k in 0..blades.num_blades {
+        let at = SYSTEM_DOFS + BLADE_MODES * k;
+        mass.fixed_view_mut::<BLADE_MODES, BLADE_MODES>(at, at)
+            .copy_from(&blades.mass);
+        for m in 0..BLADE_MODES {
+            let (s, h) = (terms.first[k][m], terms.angular[k][m]);
+            let (rs, rh) = (rotation * s, rotation * h);
+            let c = at + m;
+            for i in 0..3 {
+                mass[(i, c)] = rs[i];
+                mass[(c, i)] = rs[i];
+                mass[(3 + i, c)] = rh[i];
+                mass[(c, 3 + i)] = rh[i];
+            }
+            if let Some(tower) = tower {
+                for a in 0..TOWER_MODES {
+                    let v = tower.top_translation[a].dot(&s)
+                        + tower.top_rotation[a].dot(&(h - tower.top.cross(&s)));
+                    mass[(6 + a, c)] = v;
+                    mass[(c, 6 + a)] = v;
+                }
+            }
+        }
+    }
+    let f = loads.to_array();
+    let rhs = nalgebra::SVector::<f64, FLEXIBLE_DOFS>::from_fn(|i, _| match i {
+        0..6 => f[i],
+        6..SYSTEM_DOFS => tower_forces[i - 6],
+        _ => terms.forces[i - SYSTEM_DOFS],
+    });
+    let x = mass.cholesky()?.solve(&rhs);
+    Some((
+        Vec3::new(x[0], x[1], x[2]),
+        Vec3::new(x[3], x[4], x[5]),
+        std::array::from_fn(|a| x[6 + a]),
+        std::array::from_fn(|a| x[SYSTEM_DOFS + a]),
     ))
 }
 

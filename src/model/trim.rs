@@ -240,8 +240,8 @@ pub fn operating_point(s: &Scenario) -> Result<OperatingPoint, TrimError> {
 /// the rotor at `initial.rotor_speed`, the controller initialised at that speed and
 /// `initial.pitch`); `trim` is [`operating_point`].
 ///
-/// A flexible tower starts deflected statically under the loads of that state in the mean
-/// wind and still water ([`coupled::settle_tower`]); the aerodynamic states (dynamic inflow,
+/// A flexible tower and flexible blades start deflected statically under the loads of that state in the mean
+/// wind and still water ([`coupled::settle_structure`]); the aerodynamic states (dynamic inflow,
 /// unsteady airfoil) start at their equilibrium there ([`coupled::settle_aero`], before and
 /// after the tower's deflection, which moves the elements).
 pub fn initial_conditions(s: &Scenario) -> Result<(State, ControllerState), TrimError> {
@@ -260,7 +260,7 @@ pub fn initial_conditions(s: &Scenario) -> Result<(State, ControllerState), Trim
         x[coupled::TWIST] = s.drivetrain.gearbox_ratio * c.torque / k.spring;
     }
     let aero = s.rotor.dynamic_inflow || !s.rotor.unsteady_airfoils.is_empty();
-    if s.tower.is_none() && !aero {
+    if s.tower.is_none() && s.blades.is_none() && !aero {
         return Ok((x, c));
     }
     let sys = System::new(s);
@@ -279,7 +279,7 @@ pub fn initial_conditions(s: &Scenario) -> Result<(State, ControllerState), Trim
         source,
     };
     let settled = coupled::settle_aero(&sys, &inputs, 0.0, &x).map_err(loads)?;
-    let settled = coupled::settle_tower(&sys, &inputs, 0.0, &settled).map_err(loads)?;
+    let settled = coupled::settle_structure(&sys, &inputs, 0.0, &settled).map_err(loads)?;
     let settled = coupled::settle_aero(&sys, &inputs, 0.0, &settled).map_err(loads)?;
     Ok((settled, c))
 }

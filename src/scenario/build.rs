@@ -169,9 +169,13 @@ pub struct Scenario {
 
 impl Scenario {
     /// The output channels of this scenario's runs: the fixed ones, the line tensions and,
-    /// with a flexible tower, its channels.
+    /// with a flexible tower or flexible blades, their channels.
     pub fn channels(&self) -> Vec<crate::channels::Channel> {
-        crate::channels::with_tower(self.mooring.lines.len(), self.tower.is_some())
+        crate::channels::with_flexible(
+            self.mooring.lines.len(),
+            self.tower.is_some(),
+            self.blades.is_some(),
+        )
     }
 }
 
