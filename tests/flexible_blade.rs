@@ -94,9 +94,9 @@ fn blade_decay(mode: usize, amplitude: f64, rpm: f64, air_density: f64) -> (deca
 /// matrix M_p; the structure's alone here, without the added mass, which makes the base
 /// heavier still: an upper bound of the shift): `f² / f₀² = 1 / (1 − cᵀ M_p⁻¹ c / M_b)`, c the blade
 /// mode's coupling column `[S; H]`.
-fn base_mass_ratio(sys: &System, mode: usize) -> f64 {
+fn base_mass_ratio(sys: &System, mode: usize, azimuth: f64) -> f64 {
     let b = blades(sys);
-    let frame = BladeFrame::new(&sys.rotor, 0, 0.0, 0.0);
+    let frame = BladeFrame::new(&sys.rotor, 0, azimuth, 0.0);
     let s = b.first_moments(&frame)[mode];
     let h = b.angular_moments(&frame, &sys.rotor.apex)[mode];
     let c = nalgebra::Vector6::new(s.x, s.y, s.z, h.x, h.y, h.z);
@@ -133,14 +133,17 @@ fn a_parked_blade_rings_at_its_clamped_frequency() {
     for (mode, name) in [(0, "flap 1"), (2, "edge 1")] {
         let (got, sys) = blade_decay(mode, 0.3, 0.0, 1.225);
         let f0 = clamped_hz(&sys, mode);
-        let ratio = base_mass_ratio(&sys, mode);
+        let ratio = base_mass_ratio(&sys, mode, 0.0);
         let carried = f0 / (1.0 - ratio).sqrt();
         println!(
             "{name}: decay {:.4} Hz (ζ {:.4}, {} extremes), clamped {f0:.4} Hz, base mass \
              ratio {ratio:.2e} → {carried:.4} Hz",
             got.frequency_hz, got.damping_ratio, got.extremes
         );
-        assert!(ratio < 0.05, "{name}: the base is much heavier than the blade: {ratio}");
+        assert!(
+            ratio < 0.05,
+            "{name}: the base is much heavier than the blade: {ratio}"
+        );
         // Between the clamped blade and the blade on the free base (the platform's
         // structural mass only, the largest shift), with 2e-3 for the decay's extremes
         // interpolated between 5 ms samples and the other blades' and modes' weak coupling
@@ -168,4 +171,200 @@ fn a_parked_blade_rings_at_its_clamped_frequency() {
     }
     assert_eq!(worst.count(), 3);
     worst.assert_within(0.03);
+}
+
+/// Rated rotor speed, rpm (Jonkman et al. 2009, NREL/TP-500-38060, Table 1-1).
+const RATED_RPM: f64 = 12.1;
+
+#[test]
+fn flap_1_stiffens_with_the_spin_as_southwell() {
+    // Blade 1's flap 1 released at 12.1 rpm in still air of zero density (no aerodynamic
+    // loads, so the rotor keeps its speed and only the structure's terms act), against
+    // the parked blade in the same air. Southwell: f² = f₀² + k Ω², with the Rayleigh
+    // quotient of the flap 1 shape on the model's own centrifugal terms,
+    // k = (K_c − M_⊥)₁₁ / (4π² M₁₁): K_c the centrifugal tension's geometric stiffness per
+    // Ω² (ElastoDyn's KBFCent, FMomAbvNd at Ω = 1), M_⊥ the mass of the deflection normal
+    // to the shaft (the centrifugal softening of the displaced mass, s_⊥ = s − (s·x_s) x_s).
+    let omega = RATED_RPM * std::f64::consts::PI / 30.0;
+    let (parked, _) = blade_decay(0, 0.3, 0.0, 0.0);
+    let (spinning, sys) = blade_decay(0, 0.3, RATED_RPM, 0.0);
+    let b = blades(&sys);
+    let frame = BladeFrame::new(&sys.rotor, 0, 0.0, 0.0);
+    let shaft = sys.rotor.shaft_axis();
+    let zero_g = nalgebra::Vector3::zeros();
+    let stiffening = b.effective_stiffness(&frame, &shaft, 1.0, &zero_g) - b.stiffness;
+    let k = stiffening[(0, 0)] / (4.0 * std::f64::consts::PI.powi(2) * b.mass[(0, 0)]);
+    let f0 = check::finite("parked flap 1", "Hz", parked.frequency_hz);
+    let clamped = lowest_hz(&b.stiffness, &b.mass, [true, true, false]);
+    let southwell = (clamped * clamped + k * omega * omega).sqrt();
+    // The free base: the blade's coupling to the platform turns with the azimuth (about the
+    // platform's pitch axis with the blade vertical, its light yaw axis with the blade
+    // horizontal), so the spinning blade sees the azimuth average of the base's share.
+    let turns = 360;
+    let mean_ratio = (0..turns)
+        .map(|i| base_mass_ratio(&sys, 0, std::f64::consts::TAU * i as f64 / turns as f64))
+        .sum::<f64>()
+        / turns as f64;
+    let carried = southwell / (1.0 - mean_ratio).sqrt();
+    let f = check::finite("spinning flap 1", "Hz", spinning.frequency_hz);
+    let stiffened = b.effective_stiffness(&frame, &shaft, omega, &zero_g);
+    println!(
+        "flap 1: parked {f0:.4} Hz, at {RATED_RPM} rpm {f:.4} Hz (ζ {:.4}); clamped {clamped:.4} \
+         Hz, Southwell k {k:.4} → {southwell:.4} Hz (3-mode {:.4}), on the base (mean ratio \
+         {mean_ratio:.2e}) {carried:.4} Hz",
+        spinning.damping_ratio,
+        lowest_hz(&stiffened, &b.mass, [true, true, true])
+    );
+    // It rises, and by the Southwell amount on the free base within 1 % (measured 0.7355 Hz
+    // against 0.7357 Hz; the clamped blade's Southwell alone gives 0.7233 Hz): the single-shape
+    // Rayleigh quotient leaves out flap 2's share of the stiffened mode (flap 2 is 3×
+    // higher, its coupling enters squared), the weight's axial term turns with the azimuth
+    // (±g against Ω² R ≈ 100 m/s² at mid-span), the base's share is averaged over the
+    // azimuth and the spinning rotor's 1P gravity forcing sits on the decay.
+    assert!(f > f0 * 1.02, "stiffened: {f} vs parked {f0}");
+    assert!(
+        (f / carried - 1.0).abs() < 0.01,
+        "{f} Hz vs Southwell on the base {carried} Hz"
+    );
+}
+
+/// The mean of channel `name` over the second half of a run.
+fn second_half_mean(out: &fowt::cpu::RunOutput, name: &str) -> f64 {
+    let c = out.record.column(name).expect(name);
+    let tail = &c[c.len() / 2..];
+    check::all_finite(name, "tail", tail);
+    tail.iter().sum::<f64>() / tail.len() as f64
+}
+
+fn rated_run(blades_on: bool) -> (fowt::cpu::RunOutput, Scenario, std::time::Duration) {
+    let mut sets = vec![
+        "wind.speed=11.4",
+        "wind.shear_exponent=0",
+        "simulation.duration=60",
+        "simulation.transient=0",
+    ];
+    if blades_on {
+        sets.extend(BLADE_DOFS);
+    }
+    let s = load(&sets);
+    let start = std::time::Instant::now();
+    let out = run(
+        &s,
+        &RunOptions {
+            index: 0,
+            rotor_locked: false,
+        },
+    );
+    (out, s, start.elapsed())
+}
+
+#[test]
+fn mean_tip_deflection_at_rated_wind_matches_the_static_blade() {
+    // Steady 11.4 m/s, no shear, still water. The static estimate: blade k's modal loads
+    // from the rigid rotor's BEM at the run's mean rotor speed, blade pitch and platform
+    // pitch (bem::rotor_loads on the still platform, each element force f_e projected on
+    // the shapes, Q = Σ dr (Φ f·x_b + Ψ f·y_b)) plus the
+    // spin's centrifugal load on the coned blade (Ω² Σ m s·ρ_⊥ = −Ω² (z_b·x_s) Σ m R s·x_s),
+    // over K* = K + Ω² (K_c − M_⊥): q = K*⁻¹ Q, OoPDefl = the tip shapes' out-of-plane part,
+    // averaged over the three blades (three azimuths of the one blade the channel follows).
+    let (out, s, _) = rated_run(true);
+    let got = second_half_mean(&out, "OoPDefl1");
+    let rpm = second_half_mean(&out, "RotSpeed");
+    let pitch = second_half_mean(&out, "BldPitch1");
+    let sys = System::new(&s);
+    let b = blades(&sys);
+    let platform_pitch = second_half_mean(&out, "PtfmPitch").to_radians();
+    let (mut loads, wind) = (bem::RotorLoads::new(&s.rotor), WindSeries::steady(11.4));
+    let inflow = wind.inflow_at(0.0, 0.0, s.rotor.apex.z);
+    let mut dofs = [0.0; 6];
+    dofs[4] = platform_pitch;
+    let at_mean_pitch = fowt::model::frame::Motion {
+        pose: fowt::model::frame::Pose::from_dofs(&dofs),
+        velocity: nalgebra::Vector3::zeros(),
+        angular_velocity: nalgebra::Vector3::zeros(),
+    };
+    let state = bem::RotorState {
+        azimuth: 0.0,
+        speed: rpm * std::f64::consts::PI / 30.0,
+        pitch: pitch.to_radians(),
+    };
+    bem::rotor_loads(
+        &s.rotor,
+        s.environment.air_density,
+        &inflow,
+        &at_mean_pitch,
+        &state,
+        &mut loads,
+    );
+    let (omega, theta) = (rpm * std::f64::consts::PI / 30.0, pitch.to_radians());
+    let (st, ct) = theta.sin_cos();
+    let shaft = sys.rotor.shaft_axis();
+    let n = s.rotor.elements.len();
+    let zero_g = nalgebra::Vector3::zeros();
+    let mut estimate = 0.0;
+    for k in 0..s.rotor.num_blades {
+        let frame = BladeFrame::new(&sys.rotor, k, 0.0, theta);
+        let mut q = nalgebra::Vector3::zeros();
+        for ((sol, e), shapes) in loads.elements[k * n..(k + 1) * n]
+            .iter()
+            .zip(&s.rotor.elements)
+            .zip(&b.elements)
+        {
+            let fx = sol.normal_force * ct + sol.tangential_force * st;
+            let fy = sol.normal_force * st - sol.tangential_force * ct;
+            for m in 0..3 {
+                q[m] += e.dr * (shapes[m][0] * fx + shapes[m][1] * fy);
+            }
+        }
+        for m in 0..3 {
+            let radial = frame.vector(&b.moment[m]);
+            q[m] -= omega * omega * frame.z.dot(&shaft) * radial.dot(&shaft);
+        }
+        let stiffness = b.effective_stiffness(&frame, &shaft, omega, &zero_g);
+        let q = stiffness.lu().solve(&q).expect("stiffness regular");
+        estimate += b.tip_deflection(q.as_slice(), theta)[0] / s.rotor.num_blades as f64;
+    }
+    println!(
+        "OoPDefl1 mean {got:.4} m at {rpm:.3} rpm, pitch {pitch:.3}°, platform pitch \
+         {:.3}°; static estimate {estimate:.4} m",
+        platform_pitch.to_degrees()
+    );
+    // 5 %: the run's blade also carries the weight's mean component along x_b (shaft tilt
+    // and platform pitch), the platform's and the other blades' coupling and the
+    // controller's speed and pitch variation about their means, which the static
+    // estimate leaves out. Measured: 5.341 m against 5.506 m (−3.0 %; on the undisplaced
+    // platform, bem::steady, the estimate is 5.561 m).
+    assert!(
+        got > 1.0,
+        "the blade deflects downwind by metres at rated: {got}"
+    );
+    assert!(
+        (got / estimate - 1.0).abs() < 0.05,
+        "{got} m vs static {estimate} m"
+    );
+}
+
+#[test]
+fn the_blade_dofs_cost_on_a_60_s_run() {
+    // The faster of two runs each, after a warm-up run (first-touch allocations and caches).
+    rated_run(false);
+    let timed = |on: bool| {
+        let (a, b) = (rated_run(on), rated_run(on));
+        let t = a.2.min(b.2).as_secs_f64();
+        (a.0, t)
+    };
+    let (rigid, off) = timed(false);
+    let (flexible, on) = timed(true);
+    assert!(rigid.record.column("OoPDefl1").is_none());
+    for name in fowt::channels::BLADE_CHANNELS {
+        let c = flexible.record.column(name).expect("blade channels");
+        check::all_finite(name, "run", c);
+    }
+    println!(
+        "60 s rated run (dt 0.05 s): blades off {off:.3} s, on {on:.3} s CPU ({:.2}×)",
+        on / off
+    );
+    // The flexible run's rotor still turns near rated.
+    let rpm = second_half_mean(&flexible, "RotSpeed");
+    assert!((rpm / RATED_RPM - 1.0).abs() < 0.05, "{rpm} rpm");
 }

@@ -327,7 +327,10 @@ impl Workspace {
             last: Evaluation::default(),
             inflow: vec![InflowState::default(); aero_elements(sys, sys.rotor.dynamic_inflow)],
             airfoil: vec![HgmState::default(); aero_elements(sys, unsteady_airfoil(sys))],
-            deflection: vec![ElementDeflection::default(); aero_elements(sys, sys.blades.is_some())],
+            deflection: vec![
+                ElementDeflection::default();
+                aero_elements(sys, sys.blades.is_some())
+            ],
         }
     }
 }
@@ -487,11 +490,19 @@ pub fn derivative(
     let mass = sys.structure.mass_matrix(r) + hydro.added_mass;
     let mut blade_acceleration = [0.0; BLADE_COORDINATES];
     let mut blade_forces = [0.0; BLADE_COORDINATES];
-    let (acceleration, angular_acceleration, tower_acceleration) = match (&sys.tower, &sys.blades)
-    {
+    let (acceleration, angular_acceleration, tower_acceleration) = match (&sys.tower, &sys.blades) {
         (tower, Some(blades)) => {
             let rotor = (x[ROTOR_SPEED], rotor_acceleration);
-            let terms = BladeTerms::new(sys, blades, ws, r, rotor, (x[AZIMUTH], inputs.pitch), &qb, &rate_b);
+            let terms = BladeTerms::new(
+                sys,
+                blades,
+                ws,
+                r,
+                rotor,
+                (x[AZIMUTH], inputs.pitch),
+                &qb,
+                &rate_b,
+            );
             loads.moment += (r * terms.shift).cross(&Vec3::new(0.0, 0.0, -g));
             let tower_forces = match tower {
                 Some(tower) => {
@@ -722,9 +733,8 @@ pub fn settle_structure(
                     }
                 }
                 let at = BLADE_MODES * k;
-                let residual = nalgebra::Vector3::from_column_slice(
-                    &last.blade_forces[at..at + BLADE_MODES],
-                );
+                let residual =
+                    nalgebra::Vector3::from_column_slice(&last.blade_forces[at..at + BLADE_MODES]);
                 let step = stiffness.lu().solve(&residual).unwrap_or_default();
                 for m in 0..BLADE_MODES {
                     x[BLADE + at + m] += step[m];
@@ -867,12 +877,7 @@ fn blade_accelerations(
     rotation: &crate::model::frame::Mat3,
     loads: &crate::model::frame::Wrench,
     tower_forces: &[f64; TOWER_MODES],
-) -> Option<(
-    Vec3,
-    Vec3,
-    [f64; TOWER_MODES],
-    [f64; BLADE_COORDINATES],
-)> {
+) -> Option<(Vec3, Vec3, [f64; TOWER_MODES], [f64; BLADE_COORDINATES])> {
     let mut mass = nalgebra::SMatrix::<f64, FLEXIBLE_DOFS, FLEXIBLE_DOFS>::identity();
     mass.fixed_view_mut::<6, 6>(0, 0).copy_from(platform_mass);
     if let Some(tower) = tower {
