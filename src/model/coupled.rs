@@ -45,7 +45,8 @@
 //! coupled to, and every caller keeps passing one `State`; with the options off they stay
 //! zero and their derivative zero, so the rigid default's only cost is the RK4's
 //! arithmetic on the zero slots (408 of 432 numbers; measured ≈ 2 % more CPU time on the
-//! 600 s design case, 2.01 s against 1.97 s, outputs bit-identical).
+//! 600 s design case, 2.01 s against 1.97 s, outputs bit-identical; the blades' 18 states
+//! appended since make it 426 of 450).
 
 use crate::model::Environment;
 use crate::model::bem::{self, ElementDeflection, Rotor, RotorLoads, RotorState};

@@ -206,7 +206,8 @@ pub struct ModelFile {
 /// `[model.dofs]`: which flexible-structure DOFs the coupled model carries (ElastoDyn's
 /// TwFADOF1/2, TwSSDOF1/2, FlapDOF1/2, EdgeDOF, DrTrDOF). All off by default for now: the
 /// verified numbers are the rigid model's (the tower and the drivetrain run on the CPU and the
-/// GPU). The blade DOFs are refused until the coupled model has them.
+/// GPU; the blades' flap 1, flap 2 and edge 1, each switch for all blades, on the CPU only:
+/// `backend = "gpu"` refuses them and `auto` runs the CPU).
 #[derive(Debug, Clone, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DofsFile {
