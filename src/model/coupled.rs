@@ -756,15 +756,9 @@ fn flexible_accelerations(
     loads: &crate::model::frame::Wrench,
     modal: &[f64; TOWER_MODES],
 ) -> Option<(Vec3, Vec3, [f64; TOWER_MODES])> {
-    let coupling = tower.coupling(rotation);
     let mut mass = nalgebra::SMatrix::<f64, SYSTEM_DOFS, SYSTEM_DOFS>::zeros();
     mass.fixed_view_mut::<6, 6>(0, 0).copy_from(platform_mass);
-    mass.fixed_view_mut::<6, TOWER_MODES>(0, 6)
-        .copy_from(&coupling);
-    mass.fixed_view_mut::<TOWER_MODES, 6>(6, 0)
-        .copy_from(&coupling.transpose());
-    mass.fixed_view_mut::<TOWER_MODES, TOWER_MODES>(6, 6)
-        .copy_from(&tower.mass);
+    put_tower_block(&mut mass, tower, rotation);
     let f = loads.to_array();
     let rhs =
         nalgebra::SVector::<f64, SYSTEM_DOFS>::from_fn(
@@ -776,6 +770,22 @@ fn flexible_accelerations(
         Vec3::new(x[3], x[4], x[5]),
         std::array::from_fn(|a| x[6 + a]),
     ))
+}
+
+/// Writes the tower's rows and columns (6..10: its coupling with the platform and its
+/// generalised mass) into the system mass matrix `mass`.
+fn put_tower_block<const N: usize>(
+    mass: &mut nalgebra::SMatrix<f64, N, N>,
+    tower: &FlexibleTower,
+    rotation: &crate::model::frame::Mat3,
+) {
+    let coupling = tower.coupling(rotation);
+    mass.fixed_view_mut::<6, TOWER_MODES>(0, 6)
+        .copy_from(&coupling);
+    mass.fixed_view_mut::<TOWER_MODES, 6>(6, 0)
+        .copy_from(&coupling.transpose());
+    mass.fixed_view_mut::<TOWER_MODES, TOWER_MODES>(6, 6)
+        .copy_from(&tower.mass);
 }
 
 /// Writes each blade element's deflection and its rate (body axes of the rotor's frame) in
@@ -882,13 +892,7 @@ fn blade_accelerations(
     let mut mass = nalgebra::SMatrix::<f64, FLEXIBLE_DOFS, FLEXIBLE_DOFS>::identity();
     mass.fixed_view_mut::<6, 6>(0, 0).copy_from(platform_mass);
     if let Some(tower) = tower {
-        let coupling = tower.coupling(rotation);
-        mass.fixed_view_mut::<6, TOWER_MODES>(0, 6)
-            .copy_from(&coupling);
-        mass.fixed_view_mut::<TOWER_MODES, 6>(6, 0)
-            .copy_from(&coupling.transpose());
-        mass.fixed_view_mut::<TOWER_MODES, TOWER_MODES>(6, 6)
-            .copy_from(&tower.mass);
+        put_tower_block(&mut mass, tower, rotation);
     }
     for k in 0..blades.num_blades {
         let at = SYSTEM_DOFS + BLADE_MODES * k;

@@ -14,9 +14,9 @@
 //!
 //! # Equations of motion (Kane's method with the partial velocities of the undeflected
 //! geometry)
-//! With each node's acceleration `A + α × r_p + T_t(r_p) q̈_t + Ω̇ x_s × ρ + Ω² (−ρ_⊥)
-//! + s q̈` (ρ = R z_b from the apex, ⊥ normal to the shaft x_s, Ω the rotor speed), the
-//! modal equations of blade k are
+//! With each node's acceleration `A + α × r_p + T_t(r_p) q̈_t + Ω̇ x_s × ρ − Ω² ρ_⊥ + s q̈`
+//! (ρ = R z_b from the apex, ⊥ normal to the shaft x_s, Ω the rotor speed), the modal
+//! equations of blade k are
 //!
 //! ```text
 //! S_m·A + H_m·α + Σ_a C_am q̈_a + Σ_n M_mn q̈_n = Q_m − Σ_n (C_mn q̇_n + K*_mn q_n)
