@@ -68,8 +68,8 @@ pub fn open(choice: &Choice, scenario: &Scenario) -> Result<Opened, GpuError> {
     };
     let refusal = bem::gpu_refusal(&scenario.rotor)
         .or(scenario.blades.is_some().then_some(
-            "model.dofs.flap1/flap2/edge1 (the flexible blades) run on the CPU only (the GPU \
-             has no blade DOFs yet)",
+            "model.dofs.flap1, model.dofs.flap2 and model.dofs.edge1 (the flexible blades) \
+             run on the CPU only (the GPU has no blade DOFs yet)",
         ))
         .map(String::from);
     match (choice.backend, refusal) {

@@ -368,3 +368,76 @@ fn the_blade_dofs_cost_on_a_60_s_run() {
     let rpm = second_half_mean(&flexible, "RotSpeed");
     assert!((rpm / RATED_RPM - 1.0).abs() < 0.05, "{rpm} rpm");
 }
+
+#[test]
+fn the_gpu_refuses_the_blade_dofs_by_name() {
+    for name in ["flap1", "flap2", "edge1"] {
+        common::aero::assert_cpu_only(&format!("model.dofs.{name}"), &[]);
+    }
+}
+
+/// The three blades' mode `mode` (0 flap 1, 2 edge 1) on the free platform, parked at
+/// azimuth 0, Hz ascending: each blade a single-mode oscillator of stiffness K*_k (with its
+/// weight's axial term at its azimuth) and modal mass M, the platform condensed to its mass
+/// (rigid-body and added, [`fowt::cpu::modes::linearised`]; the mooring's and the
+/// hydrostatic stiffness are two orders and more below the blades' at these frequencies): `K v = ω² (M I − Cᵀ M_p⁻¹ C) v`, C the blades'
+/// 6 × 3 coupling columns `[S; H]`.
+fn condensed_blade_modes(s: &Scenario, sys: &System, mode: usize) -> Vec<f64> {
+    let b = blades(sys);
+    let (platform, _) = fowt::cpu::modes::linearised(s).expect("platform mass");
+    let g = nalgebra::Vector3::new(0.0, 0.0, -sys.environment.gravity);
+    let shaft = sys.rotor.shaft_axis();
+    let nb = b.num_blades;
+    let mut c = DMatrix::zeros(6, nb);
+    let mut k = DMatrix::zeros(nb, nb);
+    for blade in 0..nb {
+        let frame = BladeFrame::new(&sys.rotor, blade, 0.0, 0.0);
+        let (sm, hm) = (
+            b.first_moments(&frame)[mode],
+            b.angular_moments(&frame, &sys.rotor.apex)[mode],
+        );
+        for i in 0..3 {
+            c[(i, blade)] = sm[i];
+            c[(3 + i, blade)] = hm[i];
+        }
+        k[(blade, blade)] = b.effective_stiffness(&frame, &shaft, 0.0, &g)[(mode, mode)];
+    }
+    let mp = DMatrix::from_fn(6, 6, |i, j| platform[(i, j)]);
+    let condensed = c.transpose() * mp.cholesky().expect("mass positive").solve(&c);
+    let m = DMatrix::identity(nb, nb) * b.mass[(mode, mode)] - condensed;
+    let (values, _) = fowt::model::structure::modes::generalised_eigen(&k, &m).expect("positive");
+    values
+        .iter()
+        .map(|l| l.max(0.0).sqrt() / std::f64::consts::TAU)
+        .collect()
+}
+
+#[test]
+fn the_linearised_blade_modes_match_the_blades_on_the_free_platform() {
+    // `fowt modes`' linearisation of the coupled model (platform and the three blades' nine
+    // modes, rotor parked at azimuth 0, no wind, still water) against the condensed model
+    // above, each of the three flap 1 and edge 1 modes within 1 %: the condensed model
+    // leaves out flap 2 (coupled to flap 1 through the twisted shapes' mass and the
+    // platform), the edge–flap coupling of the twist and the mooring's stiffness; as a
+    // one-shape Rayleigh quotient it bounds each mode from above. Measured: flap 0.6669,
+    // 0.6780, 0.7024 Hz against 0.6683, 0.6792, 0.7032 Hz (−0.1 to −0.2 %), edge 1.0797,
+    // 1.0819, 1.0853 Hz against 1.0845, 1.0866, 1.0904 Hz (−0.4 to −0.5 %).
+    let s = with_blades(&[]);
+    let sys = System::new(&s);
+    let modes = fowt::cpu::modes::system_modes(&s).expect("linearised");
+    let mut worst = Worst::new("linearised blade modes vs the condensed model");
+    for (mode, prefix) in [(0, "BF1_"), (2, "BE1_")] {
+        let found: Vec<f64> = modes
+            .iter()
+            .filter(|m| m.coordinate.starts_with(prefix))
+            .map(|m| m.frequency_hz)
+            .collect();
+        let want = condensed_blade_modes(&s, &sys, mode);
+        println!("{prefix}: linearised {found:?} Hz, condensed {want:?} Hz");
+        assert_eq!(found.len(), 3, "one {prefix} mode per blade in {modes:?}");
+        for (got, w) in check::zip(prefix, &found, &want) {
+            worst.compare(*got, *w, *w, prefix);
+        }
+    }
+    worst.assert_within(0.01);
+}

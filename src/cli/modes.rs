@@ -13,10 +13,12 @@ const AMPLITUDES: [f64; 6] = [5.0, 5.0, 2.0, 0.0872665, 0.0872665, 0.0872665];
 pub fn run(a: &ScenarioArgs) -> Result<(), Box<dyn std::error::Error>> {
     let s = a.load()?;
     let modes = modes(&s, &AMPLITUDES)?;
-    // With a flexible tower, the coupled model's undamped modes too (platform and tower).
-    let system = match s.tower {
-        Some(_) => system_modes(&s)?,
-        None => Vec::new(),
+    // With a flexible tower or blades, the coupled model's undamped modes too (platform,
+    // tower and blades).
+    let system = if s.tower.is_some() || s.blades.is_some() {
+        system_modes(&s)?
+    } else {
+        Vec::new()
     };
     match a.format {
         Format::Json => {

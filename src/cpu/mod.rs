@@ -19,7 +19,7 @@ mod runner;
 
 pub use runner::CpuRunner;
 
-use crate::channels::{FIXED_CHANNELS, Fixed as F};
+use crate::channels::{FIXED_CHANNELS, Fixed as F, TOWER_CHANNELS};
 use crate::ensemble::Prepared;
 use crate::model::bem::RotorState;
 use crate::model::controller;
@@ -327,7 +327,12 @@ fn push_outputs(
         let (qb, _) = coupled::blade_states(x);
         let q1 = &qb[..BLADE_MODES];
         let [out_of_plane, in_plane] = blades.tip_deflection(q1, inputs.pitch);
-        let at = FIXED_CHANNELS + 2 * lines + if sys.tower.is_some() { 6 } else { 0 };
+        let tower = if sys.tower.is_some() {
+            TOWER_CHANNELS.len()
+        } else {
+            0
+        };
+        let at = FIXED_CHANNELS + 2 * lines + tower;
         v[at..at + 4].copy_from_slice(&[out_of_plane, in_plane, out_of_plane, in_plane]);
         v[at + 4..at + 7].copy_from_slice(q1);
     }

@@ -9,9 +9,9 @@
 //! solved as the symmetric `L⁻¹ K L⁻ᵀ` with `M = L Lᵀ` (Cholesky). Each mode is named after
 //! the DOF that holds most of its kinetic energy `vᵢ (M v)ᵢ`.
 //!
-//! With a flexible tower, [`system_modes`] linearises the whole coupled model instead: the
-//! Jacobian of the accelerations of [`coupled::derivative`] with respect to the platform's
-//! and the tower's coordinates, by central differences about rest (rotor parked, no wind,
+//! With a flexible tower or flexible blades, [`system_modes`] linearises the whole coupled
+//! model instead: the Jacobian of the accelerations of [`coupled::derivative`] with respect
+//! to the platform's, the tower's and the blades' coordinates (blade 1 up, azimuth 0), by central differences about rest (rotor parked, no wind,
 //! still water), gives `A = −M⁻¹K`; the undamped frequencies are `√λ/2π` of the eigenvalues λ
 //! of −A, each mode (by inverse iteration) named after the coordinate with the largest
 //! `M_ii vᵢ²`.
@@ -19,6 +19,7 @@
 use super::decay::{DOFS, free_decay};
 use crate::model::coupled::{self, Inputs, STATE_LEN, System, Workspace};
 use crate::model::frame::{Motion, Pose, Wrench};
+use crate::model::structure::blade::BLADE_MODES;
 use crate::model::structure::tower::TOWER_MODES;
 use crate::model::waves::Sea;
 use crate::model::wind::{Wind, WindSeries};
@@ -121,9 +122,11 @@ pub fn modes(s: &Scenario, amplitudes: &[f64; 6]) -> Result<Vec<Mode>, String> {
         .collect())
 }
 
-/// The coordinates of the coupled model's linearisation, as [`system_modes`] names them.
-pub const SYSTEM_COORDINATES: [&str; 6 + TOWER_MODES] = [
-    "surge", "sway", "heave", "roll", "pitch", "yaw", "TFA1", "TFA2", "TSS1", "TSS2",
+/// The coordinates of the coupled model's linearisation, as [`system_modes`] names them:
+/// the blades' as ElastoDyn's BF1, BF2, BE1 with the blade's number.
+pub const SYSTEM_COORDINATES: [&str; coupled::FLEXIBLE_DOFS] = [
+    "surge", "sway", "heave", "roll", "pitch", "yaw", "TFA1", "TFA2", "TSS1", "TSS2", "BF1_1",
+    "BF2_1", "BE1_1", "BF1_2", "BF2_2", "BE1_2", "BF1_3", "BF2_3", "BE1_3",
 ];
 
 /// One undamped mode of the linearised coupled model.
@@ -140,7 +143,7 @@ pub struct SystemMode {
 const SYSTEM_STEP: f64 = 1e-5;
 
 /// The undamped modes of the coupled model with its flexible DOFs (module docs), ascending;
-/// the tower's coordinates that are switched off are left out.
+/// the tower's and the blades' coordinates that are switched off are left out.
 pub fn system_modes(s: &Scenario) -> Result<Vec<SystemMode>, String> {
     let sys = System::new(s);
     let mut ws = Workspace::new(&sys);
@@ -157,16 +160,28 @@ pub fn system_modes(s: &Scenario) -> Result<Vec<SystemMode>, String> {
         .tower
         .as_ref()
         .map_or([false; TOWER_MODES], |t| t.enabled);
-    let kept: Vec<usize> = (0..6 + TOWER_MODES)
-        .filter(|&c| c < 6 || enabled[c - 6])
+    let blade_on = |c: usize| {
+        let b = c - coupled::SYSTEM_DOFS;
+        sys.blades
+            .as_ref()
+            .is_some_and(|bl| b / BLADE_MODES < bl.num_blades && bl.enabled[b % BLADE_MODES])
+    };
+    let kept: Vec<usize> = (0..coupled::FLEXIBLE_DOFS)
+        .filter(|&c| match c {
+            0..6 => true,
+            6..coupled::SYSTEM_DOFS => enabled[c - 6],
+            _ => blade_on(c),
+        })
         .collect();
-    let position = |c: usize| if c < 6 { c } else { coupled::TOWER + c - 6 };
-    let acceleration = |c: usize| {
-        if c < 6 {
-            coupled::VELOCITY + c
-        } else {
-            coupled::TOWER_RATE + c - 6
-        }
+    let position = |c: usize| match c {
+        0..6 => c,
+        6..coupled::SYSTEM_DOFS => coupled::TOWER + c - 6,
+        _ => coupled::BLADE + c - coupled::SYSTEM_DOFS,
+    };
+    let acceleration = |c: usize| match c {
+        0..6 => coupled::VELOCITY + c,
+        6..coupled::SYSTEM_DOFS => coupled::TOWER_RATE + c - 6,
+        _ => coupled::BLADE_RATE + c - coupled::SYSTEM_DOFS,
     };
     let n = kept.len();
     let mut a = DMatrix::zeros(n, n);
@@ -204,9 +219,14 @@ pub fn system_modes(s: &Scenario) -> Result<Vec<SystemMode>, String> {
 }
 
 /// The mass matrix at rest over the coordinates `kept` (platform 0..6 with the added mass,
-/// tower modes 6..): the kinetic energy's weights of [`system_modes`].
+/// tower modes 6..10, blade modes 10..): the kinetic energy's weights of [`system_modes`].
 fn system_mass(s: &Scenario, sys: &System, kept: &[usize]) -> Result<DMatrix<f64>, String> {
     let (platform, _) = linearised(s).map_err(|e| format!("linearising the mooring: {e}"))?;
+    let rest = Pose::identity().rotation;
+    if let Some(m) = coupled::flexible_mass_matrix(sys, &platform, &rest, (0.0, 0.0)) {
+        let full = DMatrix::from_fn(m.nrows(), m.ncols(), |i, j| m[(i, j)]);
+        return Ok(full.select_rows(kept).select_columns(kept));
+    }
     let mut full = DMatrix::<f64>::zeros(6 + TOWER_MODES, 6 + TOWER_MODES);
     full.view_mut((0, 0), (6, 6)).copy_from(&platform);
     if let Some(tower) = &sys.tower {

@@ -842,10 +842,10 @@ impl BladeTerms {
         let gravity = rotation.transpose() * Vec3::new(0.0, 0.0, -sys.environment.gravity);
         let shaft = sys.rotor.shaft_axis();
         let n = sys.rotor.elements.len();
-        let zero = [Vec3::zeros(); BLADE_MODES];
+        let (first, angular) = blade_moments(sys, blades, azimuth, pitch);
         let mut out = Self {
-            first: [zero; MAX_BLADES],
-            angular: [zero; MAX_BLADES],
+            first,
+            angular,
             forces: [0.0; BLADE_COORDINATES],
             shift: Vec3::zeros(),
         };
@@ -853,8 +853,6 @@ impl BladeTerms {
             let frame = BladeFrame::new(&sys.rotor, k, azimuth, pitch);
             let at = BLADE_MODES * k;
             let modes = at..at + BLADE_MODES;
-            out.first[k] = blades.first_moments(&frame);
-            out.angular[k] = blades.angular_moments(&frame, &sys.rotor.apex);
             let elements = ws.rotor.elements[k * n..(k + 1) * n]
                 .iter()
                 .zip(&sys.rotor.elements)
@@ -878,17 +876,35 @@ impl BladeTerms {
     }
 }
 
-/// Solves the platform's six equations, the tower's four and the blades' nine together:
+/// `S_m` and `H_m` of every blade slot's modes.
+type BladeMoments = (
+    [[Vec3; BLADE_MODES]; MAX_BLADES],
+    [[Vec3; BLADE_MODES]; MAX_BLADES],
+);
+
+/// `S_m` and `H_m` (body axes, about the PRP) of every blade's modes at rotor azimuth
+/// `azimuth` and pitch `pitch`; zero for the slots beyond the rotor's blades.
+fn blade_moments(sys: &System, blades: &FlexibleBlades, azimuth: f64, pitch: f64) -> BladeMoments {
+    let zero = [Vec3::zeros(); BLADE_MODES];
+    let (mut first, mut angular) = ([zero; MAX_BLADES], [zero; MAX_BLADES]);
+    for k in 0..blades.num_blades {
+        let frame = BladeFrame::new(&sys.rotor, k, azimuth, pitch);
+        first[k] = blades.first_moments(&frame);
+        angular[k] = blades.angular_moments(&frame, &sys.rotor.apex);
+    }
+    (first, angular)
+}
+
+/// The mass matrix over the platform's six DOFs, the tower's four and the blades' nine:
 /// [`flexible_accelerations`]'s matrix with the blades' block `M`, their coupling
 /// `[R S; R H]` to the platform and `t_a·S + ω_a·(H − top × S)` to the tower (module docs
-/// of [`crate::model::structure::blade`]); a rigid tower's rows are the identity.
-fn blade_accelerations(
-    (tower, blades, terms): (Option<&FlexibleTower>, &FlexibleBlades, &BladeTerms),
+/// of [`crate::model::structure::blade`]); a rigid tower's rows and those of the blade slots
+/// beyond the rotor's blades are the identity.
+fn flexible_mass(
+    (tower, blades, (first, angular)): (Option<&FlexibleTower>, &FlexibleBlades, &BladeMoments),
     platform_mass: &nalgebra::Matrix6<f64>,
     rotation: &crate::model::frame::Mat3,
-    loads: &crate::model::frame::Wrench,
-    tower_forces: &[f64; TOWER_MODES],
-) -> Option<(Vec3, Vec3, [f64; TOWER_MODES], [f64; BLADE_COORDINATES])> {
+) -> nalgebra::SMatrix<f64, FLEXIBLE_DOFS, FLEXIBLE_DOFS> {
     let mut mass = nalgebra::SMatrix::<f64, FLEXIBLE_DOFS, FLEXIBLE_DOFS>::identity();
     mass.fixed_view_mut::<6, 6>(0, 0).copy_from(platform_mass);
     if let Some(tower) = tower {
@@ -899,7 +915,7 @@ fn blade_accelerations(
         mass.fixed_view_mut::<BLADE_MODES, BLADE_MODES>(at, at)
             .copy_from(&blades.mass);
         for m in 0..BLADE_MODES {
-            let (s, h) = (terms.first[k][m], terms.angular[k][m]);
+            let (s, h) = (first[k][m], angular[k][m]);
             let (rs, rh) = (rotation * s, rotation * h);
             let c = at + m;
             for i in 0..3 {
@@ -918,6 +934,35 @@ fn blade_accelerations(
             }
         }
     }
+    mass
+}
+
+/// The mass matrix of the coupled model with its blade DOFs at rotor azimuth `azimuth` and
+/// pitch `pitch`, the platform's (added mass included) `platform_mass` at `rotation`:
+/// [`FLEXIBLE_DOFS`] rows, platform, tower, blades (blade-major); `None` without blade DOFs.
+pub fn flexible_mass_matrix(
+    sys: &System,
+    platform_mass: &nalgebra::Matrix6<f64>,
+    rotation: &crate::model::frame::Mat3,
+    (azimuth, pitch): (f64, f64),
+) -> Option<nalgebra::SMatrix<f64, FLEXIBLE_DOFS, FLEXIBLE_DOFS>> {
+    let blades = sys.blades.as_ref()?;
+    let moments = blade_moments(sys, blades, azimuth, pitch);
+    let parts = (sys.tower.as_ref(), blades, &moments);
+    Some(flexible_mass(parts, platform_mass, rotation))
+}
+
+/// Solves the platform's six equations, the tower's four and the blades' nine together
+/// ([`flexible_mass`]).
+fn blade_accelerations(
+    (tower, blades, terms): (Option<&FlexibleTower>, &FlexibleBlades, &BladeTerms),
+    platform_mass: &nalgebra::Matrix6<f64>,
+    rotation: &crate::model::frame::Mat3,
+    loads: &crate::model::frame::Wrench,
+    tower_forces: &[f64; TOWER_MODES],
+) -> Option<(Vec3, Vec3, [f64; TOWER_MODES], [f64; BLADE_COORDINATES])> {
+    let moments = (terms.first, terms.angular);
+    let mass = flexible_mass((tower, blades, &moments), platform_mass, rotation);
     let f = loads.to_array();
     let rhs = nalgebra::SVector::<f64, FLEXIBLE_DOFS>::from_fn(|i, _| match i {
         0..6 => f[i],
