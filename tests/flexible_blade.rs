@@ -215,7 +215,7 @@ fn flap_1_stiffens_with_the_spin_as_southwell() {
         spinning.damping_ratio,
         lowest_hz(&stiffened, &b.mass, [true, true, true])
     );
-    // It rises, and by the Southwell amount on the free base within 1 % (measured 0.7355 Hz
+    // It rises, and by the Southwell amount on the free base within 1 % (measured 0.7364 Hz
     // against 0.7357 Hz; the clamped blade's Southwell alone gives 0.7233 Hz): the single-shape
     // Rayleigh quotient leaves out flap 2's share of the stiffened mode (flap 2 is 3×
     // higher, its coupling enters squared), the weight's axial term turns with the azimuth
@@ -332,8 +332,8 @@ fn mean_tip_deflection_at_rated_wind_matches_the_static_blade() {
     // 5 %: the run's blade also carries the weight's mean component along x_b (shaft tilt
     // and platform pitch), the platform's and the other blades' coupling and the
     // controller's speed and pitch variation about their means, which the static
-    // estimate leaves out. Measured: 5.341 m against 5.506 m (−3.0 %; on the undisplaced
-    // platform, bem::steady, the estimate is 5.561 m).
+    // estimate leaves out. Measured: 5.375 m against 5.523 m (−2.7 %; on the undisplaced
+    // platform the estimate is 0.9 % larger).
     assert!(
         got > 1.0,
         "the blade deflects downwind by metres at rated: {got}"
@@ -440,4 +440,136 @@ fn the_linearised_blade_modes_match_the_blades_on_the_free_platform() {
         }
     }
     worst.assert_within(0.01);
+}
+
+#[test]
+fn the_collective_edge_mode_turns_the_free_rotor() {
+    // The rotor free on a rigid shaft (no brake, no generator torque, still air of zero
+    // density), all three edges released together: the edges' inertia on the shaft
+    // (G = Σ m s·(x_s × ρ), the spin row of the coupled solve) makes the collective edge
+    // mode turn the rotor against them, so (i) the spin's angular momentum about the shaft
+    // with the edges', J Ω + Σ G q̇, stays at its start (zero: nothing applies a torque about
+    // the shaft) and (ii) the mode rings at the condensed model's frequency with the
+    // shaft's inertia J (`K v = ω² (M − Cᵀ M_p⁻¹ C − G Gᵀ / J) v` over the nine blade
+    // modes, the platform condensed as in [`condensed_blade_modes`]; the collective edge
+    // mode, above flap 2's ≈ 2 Hz, is pushed up by its coupling to the collective flap 2).
+    let mut s = with_blades(&["initial.mode=given", "initial.rotor_speed=0"]);
+    s.environment.air_density = 0.0;
+    let sys = System::new(&s);
+    let b = blades(&sys);
+    let sea = Sea::still(s.environment.water_depth, s.environment.gravity);
+    let wind = Wind::Hub(WindSeries::steady(0.0));
+    let inputs = Inputs {
+        sea: &sea,
+        wind: &wind,
+        generator_torque: 0.0,
+        pitch: 0.0,
+        rotor_locked: false,
+    };
+    let x = [0.0; coupled::STATE_LEN];
+    let mut x = coupled::settle_structure(&sys, &inputs, 0.0, &x).expect("settles");
+    let edge = |k: usize| BLADE + 3 * k + 2;
+    for k in 0..3 {
+        x[edge(k)] += 0.1;
+    }
+    let inertia = s.drivetrain.shaft_inertia();
+    let shaft = sys.rotor.shaft_axis();
+    let momentum = |x: &coupled::State| {
+        let (_, rate) = coupled::blade_states(x);
+        let edges: f64 = (0..3)
+            .map(|k| {
+                let frame = BladeFrame::new(&sys.rotor, k, x[coupled::AZIMUTH], 0.0);
+                let g = b.spin_coupling(&frame, &shaft);
+                (0..3).map(|m| g[m] * rate[3 * k + m]).sum::<f64>()
+            })
+            .sum();
+        inertia * x[ROTOR_SPEED] + edges
+    };
+    let mut ws = Workspace::new(&sys);
+    let dt = 2e-3;
+    let (mut t, mut q, mut worst_momentum) = (Vec::new(), Vec::new(), 0.0_f64);
+    let mut largest_spin = 0.0_f64;
+    for i in 0..3000 {
+        t.push(i as f64 * dt);
+        q.push(x[edge(0)]);
+        worst_momentum = worst_momentum.max(check::finite("momentum", i, momentum(&x)).abs());
+        largest_spin = largest_spin.max(x[ROTOR_SPEED].abs());
+        x = rk4::step(&x, i as f64 * dt, dt, |t, x| {
+            coupled::derivative(&sys, &inputs, t, x, &mut ws)
+        })
+        .expect("evaluates");
+    }
+    check::all_finite("edge", "decay", &q);
+    // The scale of the momentum the edges exchange with the rotor: J times the largest spin.
+    let exchanged = inertia * largest_spin;
+    println!(
+        "collective edge: rotor speed up to {largest_spin:.3e} rad/s, |J Ω + Σ G q̇| ≤ \
+         {worst_momentum:.3e} N·m·s of J Ω_max {exchanged:.3e}"
+    );
+    assert!(
+        largest_spin > 1e-4,
+        "the edges turn the rotor: {largest_spin}"
+    );
+    // RK4's error on the exchange over 6 s at 2 ms steps (≈ 220 steps a period): ≪ 1e-4.
+    // Measured 9e-10 N·m·s against J Ω_max = 5.3e5 N·m·s.
+    assert!(
+        worst_momentum < 1e-4 * exchanged,
+        "{worst_momentum} vs {exchanged}"
+    );
+    let got = decay::analyse(&t, &q, 0.02).expect("it oscillates");
+    let (platform, _) = fowt::cpu::modes::linearised(&s).expect("platform mass");
+    let g_body = nalgebra::Vector3::new(0.0, 0.0, -s.environment.gravity);
+    let (mut c, mut k, mut m, mut spin) = (
+        DMatrix::zeros(6, 9),
+        DMatrix::zeros(9, 9),
+        DMatrix::zeros(9, 9),
+        DMatrix::zeros(9, 1),
+    );
+    for blade in 0..3 {
+        let frame = BladeFrame::new(&sys.rotor, blade, 0.0, 0.0);
+        let (first, angular) = (
+            b.first_moments(&frame),
+            b.angular_moments(&frame, &sys.rotor.apex),
+        );
+        let stiffness = b.effective_stiffness(&frame, &shaft, 0.0, &g_body);
+        let g = b.spin_coupling(&frame, &shaft);
+        for mode in 0..3 {
+            let a = 3 * blade + mode;
+            for i in 0..3 {
+                c[(i, a)] = first[mode][i];
+                c[(3 + i, a)] = angular[mode][i];
+            }
+            spin[(a, 0)] = g[mode];
+            for n in 0..3 {
+                k[(a, 3 * blade + n)] = stiffness[(mode, n)];
+                m[(a, 3 * blade + n)] = b.mass[(mode, n)];
+            }
+        }
+    }
+    let mp = DMatrix::from_fn(6, 6, |i, j| platform[(i, j)]);
+    let condensed = c.transpose() * mp.cholesky().expect("mass positive").solve(&c);
+    let m = m - condensed - &spin * spin.transpose() / inertia;
+    let (values, vectors) =
+        fowt::model::structure::modes::generalised_eigen(&k, &m).expect("positive");
+    // The mode with the largest collective edge share (Σ_k v_edge,k)² / |v|².
+    let collective = |j: usize| {
+        let v = vectors.column(j);
+        let edges: f64 = (0..3).map(|blade| v[3 * blade + 2]).sum();
+        edges * edges / v.norm_squared()
+    };
+    let best = (0..values.len())
+        .max_by(|&i, &j| collective(i).total_cmp(&collective(j)))
+        .expect("nine modes");
+    let want = values[best].max(0.0).sqrt() / std::f64::consts::TAU;
+    let f = check::finite("collective edge", "Hz", got.frequency_hz);
+    println!(
+        "collective edge on the free shaft: decay {f:.4} Hz, condensed {want:.4} Hz \
+         (collective share {:.2})",
+        collective(best)
+    );
+    // 1 %: the condensed model's rigid platform mass (no mooring or hydrostatic stiffness)
+    // and the decay's extremes interpolated between 2 ms samples. Measured: 2.2549 Hz
+    // against 2.2540 Hz (the edge alone, without the flap modes, gives 2.146 Hz; with the
+    // shaft locked the mode is the parked 1.08 Hz).
+    assert!((f / want - 1.0).abs() < 0.01, "{f} Hz vs {want} Hz");
 }

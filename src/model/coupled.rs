@@ -30,8 +30,10 @@
 //! aerodynamic blocks (so the GPU's mechanical state is unchanged; 18 numbers more for every
 //! run, zero and constant with the blade DOFs off): each BEM element sits at its deflected
 //! position with its deflection velocity in the relative wind, and the platform's six
-//! equations, the tower's four and the blades' nine are solved together, one 19 × 19 mass
-//! matrix per evaluation. With the blade DOFs off the evaluation is today's, bit for bit.
+//! equations, the tower's four, the blades' nine and the rotor's spin are solved together,
+//! one 20 × 20 mass matrix per evaluation (the spin's row carries the edge modes' inertia on
+//! the shaft; the platform keeps the spin-up moment of the shaft's own equation, as the
+//! rigid model does). With the blade DOFs off the evaluation is today's, bit for bit.
 //!
 //! With dynamic inflow ([`crate::model::dynamic_inflow`], `model.aero.dynamic_inflow`) the
 //! state carries each blade element's four filter states from [`INFLOW`] on: the BEM's loads
@@ -452,7 +454,8 @@ pub fn derivative(
     ];
 
     let d = &sys.drivetrain;
-    let (rotor_acceleration, generator_acceleration) = match (inputs.rotor_locked, &sys.torsion) {
+    let (mut rotor_acceleration, generator_acceleration) = match (inputs.rotor_locked, &sys.torsion)
+    {
         (true, _) => (0.0, 0.0),
         (false, None) => {
             let a =
@@ -493,17 +496,8 @@ pub fn derivative(
     let mut blade_forces = [0.0; BLADE_COORDINATES];
     let (acceleration, angular_acceleration, tower_acceleration) = match (&sys.tower, &sys.blades) {
         (tower, Some(blades)) => {
-            let rotor = (x[ROTOR_SPEED], rotor_acceleration);
-            let terms = BladeTerms::new(
-                sys,
-                blades,
-                ws,
-                r,
-                rotor,
-                (x[AZIMUTH], inputs.pitch),
-                &qb,
-                &rate_b,
-            );
+            let angles = (x[AZIMUTH], inputs.pitch);
+            let terms = BladeTerms::new(sys, blades, ws, r, x[ROTOR_SPEED], angles, &qb, &rate_b);
             loads.moment += (r * terms.shift).cross(&Vec3::new(0.0, 0.0, -g));
             let tower_forces = match tower {
                 Some(tower) => {
@@ -522,11 +516,21 @@ pub fn derivative(
                 }
                 None => [0.0; TOWER_MODES],
             };
+            // The spin equation `J Ω̇ = torque` the shaft's model solved above, now with the
+            // edges' inertia on it; the platform keeps that solve's spin-up moment.
+            let inertia = match sys.torsion {
+                None => d.shaft_inertia(),
+                Some(_) => d.rotor_inertia,
+            };
+            let spin = (!inputs.rotor_locked).then_some((inertia, inertia * rotor_acceleration));
             let system = (tower.as_ref(), blades, &terms);
-            let (a, alpha, tower_acceleration, blades_acceleration) =
-                blade_accelerations(system, &mass, r, &loads, &tower_forces)
+            let (a, alpha, tower_acceleration, blades_acceleration, spin_up) =
+                blade_accelerations(system, &mass, r, &loads, &tower_forces, spin)
                     .ok_or(Failure::Singular)?;
             blade_acceleration = blades_acceleration;
+            if let Some(spin_up) = spin_up {
+                rotor_acceleration = spin_up;
+            }
             blade_forces = terms.forces;
             (a, alpha, tower_acceleration)
         }
@@ -821,6 +825,8 @@ struct BladeTerms {
     first: [[Vec3; BLADE_MODES]; MAX_BLADES],
     /// `H_m` about the PRP.
     angular: [[Vec3; BLADE_MODES]; MAX_BLADES],
+    /// `G_m`, the coupling to the rotor's spin.
+    spin: [[f64; BLADE_MODES]; MAX_BLADES],
     /// `Q_m − C q̇ − K* q`.
     forces: [f64; BLADE_COORDINATES],
     /// `Σ S_m q_m`, the deflected masses' first moment.
@@ -834,7 +840,7 @@ impl BladeTerms {
         blades: &FlexibleBlades,
         ws: &Workspace,
         rotation: &crate::model::frame::Mat3,
-        rotor: (f64, f64),
+        speed: f64,
         (azimuth, pitch): (f64, f64),
         q: &[f64; BLADE_COORDINATES],
         rate: &[f64; BLADE_COORDINATES],
@@ -846,6 +852,7 @@ impl BladeTerms {
         let mut out = Self {
             first,
             angular,
+            spin: [[0.0; BLADE_MODES]; MAX_BLADES],
             forces: [0.0; BLADE_COORDINATES],
             shift: Vec3::zeros(),
         };
@@ -857,11 +864,12 @@ impl BladeTerms {
                 .iter()
                 .zip(&sys.rotor.elements)
                 .map(|(sol, e)| ([sol.normal_force, sol.tangential_force], e.dr));
+            out.spin[k] = blades.spin_coupling(&frame, &shaft);
             let forces = blades.generalised_forces(
                 &frame,
                 &shaft,
                 &gravity,
-                rotor,
+                speed,
                 elements,
                 pitch,
                 &q[modes.clone()],
@@ -952,21 +960,51 @@ pub fn flexible_mass_matrix(
     Some(flexible_mass(parts, platform_mass, rotation))
 }
 
-/// Solves the platform's six equations, the tower's four and the blades' nine together
-/// ([`flexible_mass`]).
+/// DOFs of [`blade_accelerations`]' solve: [`FLEXIBLE_DOFS`] and the rotor's spin.
+const SPIN_DOFS: usize = FLEXIBLE_DOFS + 1;
+
+/// The accelerations of [`blade_accelerations`]: the PRP's, its angular one, the tower's and
+/// the blades' modal ones and the rotor's (`None` when it is locked).
+type Accelerations = (
+    Vec3,
+    Vec3,
+    [f64; TOWER_MODES],
+    [f64; BLADE_COORDINATES],
+    Option<f64>,
+);
+
+/// Solves the platform's six equations, the tower's four, the blades' nine and, with `spin`
+/// (`(J, J Ω̇)` of the shaft's equation without the blades, `None` with the rotor locked),
+/// the rotor's spin together: [`flexible_mass`] bordered by the row `[0 … G … J]`.
 fn blade_accelerations(
     (tower, blades, terms): (Option<&FlexibleTower>, &FlexibleBlades, &BladeTerms),
     platform_mass: &nalgebra::Matrix6<f64>,
     rotation: &crate::model::frame::Mat3,
     loads: &crate::model::frame::Wrench,
     tower_forces: &[f64; TOWER_MODES],
-) -> Option<(Vec3, Vec3, [f64; TOWER_MODES], [f64; BLADE_COORDINATES])> {
+    spin: Option<(f64, f64)>,
+) -> Option<Accelerations> {
     let moments = (terms.first, terms.angular);
-    let mass = flexible_mass((tower, blades, &moments), platform_mass, rotation);
+    let inner = flexible_mass((tower, blades, &moments), platform_mass, rotation);
+    let mut mass = nalgebra::SMatrix::<f64, SPIN_DOFS, SPIN_DOFS>::identity();
+    mass.fixed_view_mut::<FLEXIBLE_DOFS, FLEXIBLE_DOFS>(0, 0)
+        .copy_from(&inner);
+    let (inertia, torque) = spin.unwrap_or((1.0, 0.0));
+    mass[(FLEXIBLE_DOFS, FLEXIBLE_DOFS)] = inertia;
+    if spin.is_some() {
+        for k in 0..blades.num_blades {
+            for m in 0..BLADE_MODES {
+                let c = SYSTEM_DOFS + BLADE_MODES * k + m;
+                mass[(c, FLEXIBLE_DOFS)] = terms.spin[k][m];
+                mass[(FLEXIBLE_DOFS, c)] = terms.spin[k][m];
+            }
+        }
+    }
     let f = loads.to_array();
-    let rhs = nalgebra::SVector::<f64, FLEXIBLE_DOFS>::from_fn(|i, _| match i {
+    let rhs = nalgebra::SVector::<f64, SPIN_DOFS>::from_fn(|i, _| match i {
         0..6 => f[i],
         6..SYSTEM_DOFS => tower_forces[i - 6],
+        FLEXIBLE_DOFS => torque,
         _ => terms.forces[i - SYSTEM_DOFS],
     });
     let x = mass.cholesky()?.solve(&rhs);
@@ -975,6 +1013,7 @@ fn blade_accelerations(
         Vec3::new(x[3], x[4], x[5]),
         std::array::from_fn(|a| x[6 + a]),
         std::array::from_fn(|a| x[SYSTEM_DOFS + a]),
+        spin.map(|_| x[FLEXIBLE_DOFS]),
     ))
 }
 

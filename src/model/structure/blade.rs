@@ -19,9 +19,9 @@
 //! equations of blade k are
 //!
 //! ```text
-//! S_m·A + H_m·α + Σ_a C_am q̈_a + Σ_n M_mn q̈_n = Q_m − Σ_n (C_mn q̇_n + K*_mn q_n)
+//! S_m·A + H_m·α + Σ_a C_am q̈_a + G_m Ω̇ + Σ_n M_mn q̈_n = Q_m − Σ_n (C_mn q̇_n + K*_mn q_n)
 //! S_m = Σ m s_m,   H_m = Σ m r_p × s_m,   C_am = t_a·S_m + ω_a·(H_m − top × S_m)
-//! Q_m = Σ_e dr s_m(e)·f_e + S_m·g_b − Ω̇ Σ m s_m·(x_s × ρ) + Ω² Σ m s_m·ρ_⊥
+//! G_m = Σ m s_m·(x_s × ρ),   Q_m = Σ_e dr s_m(e)·f_e + S_m·g_b + Ω² Σ m s_m·ρ_⊥
 //! K*  = K + Ω² (K_c − M_⊥) + (g_b·z_b) K_g
 //! ```
 //!
@@ -33,16 +33,16 @@
 //! (rotor-plane) deflection; `K_g` the axial stiffness of the weight outboard of each node
 //! per unit specific gravity along z_b (the blade hanging down is stiffened, as in
 //! [`super::system`]). The platform's six equations gain `R S_m q̈_m`, `R H_m q̈_m` and the
-//! weight's moment `(R Σ S_m q_m) × g` of the deflected masses; the tower's rows gain C_am.
+//! weight's moment `(R Σ S_m q_m) × g` of the deflected masses; the tower's rows gain C_am;
+//! the rotor's spin equation gains `Σ G_m q̈_m` (`J Ω̇ + Σ G_m q̈_m = Q_aero − …`: the edge
+//! mode's inertia on the shaft, which couples the collective edge mode with the drivetrain).
 //!
 //! Left out, as second order at these rates: the Coriolis terms of the rotor's spin (`2 Ω x_s
 //! × ṡ`, their flap–edge cross terms scale with sin β ≈ 0.04 of the precone; ElastoDyn's
 //! axial foreshortening that carries them is not modelled), the platform's angular rate in
-//! the blades' centripetal terms (|ω| ≲ 0.05 rad/s against Ω ≈ 1.27 rad/s), and the blades'
-//! inertial reaction on the rotor's spin DOF: the blade equations take Ω̇ from the shaft's
-//! equation (the edge mode is forced by it) but the shaft keeps the aerodynamic torque of
-//! the rigid rotor (the edge's modal inertia `Σ m Ψ R cos β` against the shaft's inertia:
-//! [`FlexibleBlades::spin_coupling_ratio`] measures what that drops).
+//! the blades' centripetal terms (|ω| ≲ 0.05 rad/s against Ω ≈ 1.27 rad/s), and the
+//! deflected masses' weight in the spin equation (it cancels over three blades to first
+//! order).
 //!
 //! A mode switched off has zero shapes (its row of the mass matrix is the identity and its
 //! force zero), so its state stays at zero.
@@ -320,16 +320,22 @@ impl FlexibleBlades {
         })
     }
 
+    /// The coupling `G_m = Σ m s_m·(x_s × ρ)` of a blade in `frame` to the rotor's spin, kg·m.
+    pub fn spin_coupling(&self, frame: &BladeFrame, shaft: &Vec3) -> [f64; BLADE_MODES] {
+        let arm = shaft.cross(&frame.z);
+        self.moment.map(|p| frame.vector(&p).dot(&arm))
+    }
+
     /// The generalised forces `Q_m − C q̇ − K* q` of one blade (module docs): `element_force`
     /// the BEM element forces per length along (normal, tangential) with the element lengths
-    /// `dr`, `pitch` the collective pitch, rotor speed `speed` and acceleration `spin_up`.
+    /// `dr`, `pitch` the collective pitch, rotor speed `speed`.
     #[allow(clippy::too_many_arguments)]
     pub fn generalised_forces(
         &self,
         frame: &BladeFrame,
         shaft: &Vec3,
         gravity: &Vec3,
-        (speed, spin_up): (f64, f64),
+        speed: f64,
         element_force: impl Iterator<Item = ([f64; 2], f64)>,
         pitch: f64,
         q: &[f64],
@@ -343,7 +349,6 @@ impl FlexibleBlades {
                 *q_m += dr * (phi * fx + psi * fy);
             }
         }
-        let spin_arm = shaft.cross(&frame.z);
         let k = self.effective_stiffness(frame, shaft, speed, gravity);
         let restoring =
             -(k * Vector3::from_column_slice(q) + self.damping * Vector3::from_column_slice(rate));
@@ -351,9 +356,7 @@ impl FlexibleBlades {
             let first = frame.vector(&self.first[m]);
             let radial = frame.vector(&self.moment[m]);
             let centripetal = -frame.z.dot(shaft) * radial.dot(shaft);
-            aero[m] + first.dot(gravity) - spin_up * radial.dot(&spin_arm)
-                + speed * speed * centripetal
-                + restoring[m]
+            aero[m] + first.dot(gravity) + speed * speed * centripetal + restoring[m]
         })
     }
 
@@ -401,16 +404,6 @@ impl FlexibleBlades {
         let centrifugal = ru.cross(&z) - ru.cross(shaft) * z.dot(shaft) + z.cross(&arm)
             - z.cross(shaft) * arm.dot(shaft);
         -z.cross(&(ra - sa * h)) + su.cross(specific) + centrifugal * (speed * speed)
-    }
-
-    /// The edge mode's coupling to the rotor's spin as a share of the shaft's inertia
-    /// `shaft_inertia`: `(Σ m Ψ R cos β)² / (M_ee J)` of edge 1, the relative change of the
-    /// collective edge frequency squared that the one-way spin coupling leaves out.
-    pub fn spin_coupling_ratio(&self, rotor: &Rotor, shaft_inertia: f64) -> f64 {
-        let frame = BladeFrame::new(rotor, 0, 0.0, 0.0);
-        let arm = rotor.shaft_axis().cross(&frame.z);
-        let c = frame.vector(&self.moment[2]).dot(&arm);
-        self.num_blades as f64 * c * c / (self.mass[(2, 2)] * shaft_inertia)
     }
 }
 
