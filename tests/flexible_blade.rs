@@ -49,6 +49,23 @@ fn lowest_hz(k: &Matrix3<f64>, m: &Matrix3<f64>, keep: [bool; 3]) -> f64 {
     values[0].max(0.0).sqrt() / std::f64::consts::TAU
 }
 
+/// Still water and no wind.
+fn calm(s: &Scenario) -> (Sea, Wind) {
+    let sea = Sea::still(s.environment.water_depth, s.environment.gravity);
+    (sea, Wind::Hub(WindSeries::steady(0.0)))
+}
+
+/// No generator torque, zero pitch, the rotor locked or free.
+fn at_rest<'a>(sea: &'a Sea, wind: &'a Wind, rotor_locked: bool) -> Inputs<'a> {
+    Inputs {
+        sea,
+        wind,
+        generator_torque: 0.0,
+        pitch: 0.0,
+        rotor_locked,
+    }
+}
+
 /// A free decay of blade 1's mode `mode` (0 flap 1, 2 edge 1) released from `amplitude` (m)
 /// off its static deflection: rotor at `rpm`, no wind, still water, the rotor locked when
 /// `rpm` is 0 (else spinning freely in still air of density `air_density`), tower rigid.
@@ -57,15 +74,8 @@ fn blade_decay(mode: usize, amplitude: f64, rpm: f64, air_density: f64) -> (deca
     let mut s = with_blades(&["initial.mode=given", "initial.pitch=0"]);
     s.environment.air_density = air_density;
     let sys = System::new(&s);
-    let sea = Sea::still(s.environment.water_depth, s.environment.gravity);
-    let wind = Wind::Hub(WindSeries::steady(0.0));
-    let inputs = Inputs {
-        sea: &sea,
-        wind: &wind,
-        generator_torque: 0.0,
-        pitch: 0.0,
-        rotor_locked: rpm == 0.0,
-    };
+    let (sea, wind) = calm(&s);
+    let inputs = at_rest(&sea, &wind, rpm == 0.0);
     let mut x = [0.0; coupled::STATE_LEN];
     x[ROTOR_SPEED] = rpm * std::f64::consts::PI / 30.0;
     let mut x = coupled::settle_structure(&sys, &inputs, 0.0, &x).expect("settles");
@@ -457,15 +467,8 @@ fn the_collective_edge_mode_turns_the_free_rotor() {
     s.environment.air_density = 0.0;
     let sys = System::new(&s);
     let b = blades(&sys);
-    let sea = Sea::still(s.environment.water_depth, s.environment.gravity);
-    let wind = Wind::Hub(WindSeries::steady(0.0));
-    let inputs = Inputs {
-        sea: &sea,
-        wind: &wind,
-        generator_torque: 0.0,
-        pitch: 0.0,
-        rotor_locked: false,
-    };
+    let (sea, wind) = calm(&s);
+    let inputs = at_rest(&sea, &wind, false);
     let x = [0.0; coupled::STATE_LEN];
     let mut x = coupled::settle_structure(&sys, &inputs, 0.0, &x).expect("settles");
     let edge = |k: usize| BLADE + 3 * k + 2;
