@@ -615,3 +615,65 @@ fn the_default_step_integrates_the_blade_modes() {
     // OoPDefl1 −0.06 %, IPDefl1 +0.02 %, RootMyb1 −0.05 %, RootMxb1 −0.01 %, Q_BF2 −0.02 %.
     worst.assert_within(0.005);
 }
+
+const TOWER_AND_DRIVETRAIN: [&str; 5] = [
+    "model.dofs.tower_fa1=true",
+    "model.dofs.tower_fa2=true",
+    "model.dofs.tower_ss1=true",
+    "model.dofs.tower_ss2=true",
+    "model.dofs.drivetrain=true",
+];
+
+#[test]
+fn every_flexible_dof_runs_the_design_case_together() {
+    // Tower (four modes), blades (nine) and the drivetrain's torsion together in the design
+    // case (turbulent rated wind, JONSWAP Hs 6 m): the run completes with every channel
+    // finite, the tower's channels then the blades' after the line tensions.
+    let mut design = vec![
+        "simulation.duration=60",
+        "wind.ti=0.14",
+        "waves.kind=jonswap",
+        "waves.hs=6",
+        "waves.tp=10",
+    ];
+    design.extend(TOWER_AND_DRIVETRAIN);
+    let all = with_blades(&design);
+    let out = run(&all, &RunOptions::default());
+    assert!(
+        matches!(out.status, fowt::output::Status::Ok),
+        "{:?}",
+        out.status
+    );
+    let names: Vec<String> = all.channels().into_iter().map(|c| c.name).collect();
+    let tower_at = names.iter().position(|n| n == "TTDspFA").expect("tower");
+    let blade_at = names.iter().position(|n| n == "OoPDefl1").expect("blades");
+    assert_eq!(blade_at, tower_at + fowt::channels::TOWER_CHANNELS.len());
+    assert_eq!(names.len(), blade_at + fowt::channels::BLADE_CHANNELS.len());
+    for name in &names {
+        check::all_finite(name, "run", out.record.column(name).expect(name));
+    }
+}
+
+#[test]
+fn the_blades_move_the_tower_top_by_the_thrust_they_change() {
+    // Steady rated wind, still water, tower and drivetrain flexible, blades flexible or
+    // rigid: the tower top's mean fore-aft deflection is the thrust over the tower's
+    // stiffness (tests/flexible_tower.rs), so the blades change it by the ratio of the mean
+    // rotor thrusts (their deflection and the controller's response move the thrust), to
+    // the deflected blades' weight on the tower top (second order: tower rotation × blade
+    // deflection) and the tower's gravity terms. 1 %; measured: TTDspFA 0.4739 against
+    // 0.4848 m (−2.25 %), RtAeroFxh 700.5 against 716.7 kN (−2.26 %).
+    let mut steady = vec!["simulation.duration=120"];
+    steady.extend(TOWER_AND_DRIVETRAIN);
+    let (with, without) = (
+        run(&with_blades(&steady), &RunOptions::default()),
+        run(&load(&steady), &RunOptions::default()),
+    );
+    let ratio = |name: &str| second_half_mean(&with, name) / second_half_mean(&without, name);
+    let (deflection, thrust) = (ratio("TTDspFA"), ratio("RtAeroFxh"));
+    println!("flexible/rigid blades: TTDspFA ×{deflection:.5}, RtAeroFxh ×{thrust:.5}");
+    assert!(
+        (deflection / thrust - 1.0).abs() < 0.01,
+        "{deflection} vs {thrust}"
+    );
+}

@@ -934,8 +934,9 @@ fn flexible_mass(
             }
             if let Some(tower) = tower {
                 for a in 0..TOWER_MODES {
-                    let v = tower.top_translation[a].dot(&s)
-                        + tower.top_rotation[a].dot(&(h - tower.top.cross(&s)));
+                    let w = tower.top_rotation[a];
+                    let w = w - blades.shaft * blades.shaft.dot(&w);
+                    let v = tower.top_translation[a].dot(&s) + w.dot(&(h - tower.top.cross(&s)));
                     mass[(6 + a, c)] = v;
                     mass[(c, 6 + a)] = v;
                 }

@@ -26,7 +26,10 @@
 //! ```
 //!
 //! (body axes; f_e the BEM element force per length, t_a and ω_a the tower top's translation
-//! and rotation per tower coordinate, [`super::tower`]). K, C are ElastoDyn's KBF/KBE and
+//! and rotation per tower coordinate, [`super::tower`], ω_a without its component about the
+//! shaft: as the tower's own modal mass, which leaves the rotor's spin inertia out, the
+//! rotor turns about the shaft on its own DOF, so the tower top's roll about the shaft does
+//! not carry the blades' edge modes; their inertia on the spin is `G_m` below). K, C are ElastoDyn's KBF/KBE and
 //! CBF/CBE ([`generalised::blade`]); `K_c` the centrifugal stiffening per Ω²
 //! ([`generalised::centrifugal_tension`] at Ω = 1, [`TwistedShapes::axial_stiffness`]);
 //! `M_⊥ = Σ m (s_m·s_n − (s_m·x_s)(s_n·x_s))` the centrifugal softening of the in-plane
@@ -126,6 +129,8 @@ pub struct FlexibleBlades {
     pub num_blades: usize,
     /// Rotor apex to blade root h, m.
     pub hub_radius: f64,
+    /// The shaft axis x_s (body frame).
+    pub shaft: Vec3,
     /// Generalised mass M (twisted shapes), kg.
     pub mass: Matrix3<f64>,
     /// Generalised stiffness K (KBF, KBE), N/m.
@@ -270,6 +275,7 @@ impl FlexibleBlades {
             enabled,
             num_blades: rotor.num_blades,
             hub_radius: h,
+            shaft: rotor.shaft_axis(),
             mass,
             stiffness: masked(&g.stiffness),
             damping: masked(&g.damping),
