@@ -391,7 +391,6 @@ impl FlexibleBlades {
     /// [`crate::model::structural`]): the modal inertia `−Σ m (ρ − ρ_root) × s q̈`, the
     /// deflected masses under the specific force `specific` (`Σ m u × f₀`) and the
     /// centrifugal load of the deflected masses at rotor speed `speed`.
-    #[allow(clippy::too_many_arguments)]
     pub fn root_moment(
         &self,
         frame: &BladeFrame,
@@ -493,13 +492,15 @@ mod tests {
         assert_eq!(s.rotor.elements.len(), b.elements.len());
     }
 
-    /// The shapes interpolated at the elements agree with the nodes' where they coincide
-    /// within the nodes' spacing, and the tip's out-of-plane flap 1 is ElastoDyn's unit tip.
+    /// Flap 1's tip is ElastoDyn's unit tip, mostly out of plane, edge 1's mostly in plane.
     #[test]
     fn the_flap_tip_is_the_polynomials_unit_tip() {
         let (b, _) = blades();
-        // TwistedSF integrates φ'' twice: at the tip its Φ² + Ψ² is φ(1)² = 1 to the
-        // midpoint rule's error (17 nodes, ~0.5 %).
+        println!("tips: flap 1 {:?}, edge 1 {:?}", b.tip[0], b.tip[2]);
+        // TwistedSF integrates φ'' twice, turned by the structural twist: at the tip
+        // √(Φ² + Ψ²) is φ(1) = 1 to the midpoint rule's and the twist's turning of the
+        // curvature along the span (measured (0.991, −0.127), norm 0.9991; edge 1 (0.168,
+        // 0.986)).
         let [x, y] = b.tip[0];
         let norm = x.hypot(y);
         assert!((norm - 1.0).abs() < 0.01, "flap 1 tip {x} {y}");
