@@ -677,3 +677,78 @@ fn the_blades_move_the_tower_top_by_the_thrust_they_change() {
         "{deflection} vs {thrust}"
     );
 }
+
+#[test]
+fn the_relative_wind_damps_the_flap_mode() {
+    // Blade 1's flap 1 released 0.5 m off its static deflection in steady 11.4 m/s wind,
+    // the rotor at 12.1 rpm held by the generator's rated torque (controller held), still
+    // water: the flap velocity enters each element's relative wind (src/model/bem.rs), so
+    // the mode's damping is aerodynamic, far above the structure's 0.48 %.
+    let s = with_blades(&["initial.mode=trim", "wind.shear_exponent=0"]);
+    let sys = System::new(&s);
+    let (x0, controller) = fowt::model::trim::initial_conditions(&s).expect("trim");
+    let sea = Sea::still(s.environment.water_depth, s.environment.gravity);
+    let wind = Wind::Hub(WindSeries::steady(11.4));
+    let inputs = Inputs {
+        sea: &sea,
+        wind: &wind,
+        generator_torque: controller.torque,
+        pitch: controller.pitch,
+        rotor_locked: false,
+    };
+    let mut x = x0;
+    let settled = x[BLADE];
+    x[BLADE] += 0.5;
+    let mut ws = Workspace::new(&sys);
+    let dt = 5e-3;
+    let (mut t, mut q) = (Vec::new(), Vec::new());
+    for i in 0..1600 {
+        t.push(i as f64 * dt);
+        q.push(x[BLADE] - settled);
+        x = rk4::step(&x, i as f64 * dt, dt, |t, x| {
+            coupled::derivative(&sys, &inputs, t, x, &mut ws)
+        })
+        .expect("evaluates");
+    }
+    check::all_finite("flap", "decay", &q);
+    // The first half cycle's logarithmic decrement (the later ones sit in the noise of the
+    // other modes the release excites): δ = ln(q₀ / |q_min|), ζ = δ / √(π² + δ²).
+    let first_min = check::smallest("flap", q.iter().copied());
+    assert!(first_min < 0.0, "it overshoots: {first_min}");
+    let delta = (0.5 / -first_min).ln();
+    let zeta = delta / (std::f64::consts::PI.powi(2) + delta * delta).sqrt();
+    // The blade-element estimate: the flap velocity q̇ Φ lowers the normal wind of each
+    // element by q̇ Φ, which changes its normal force by ½ ρ c a W q̇ Φ (lift slope a = 2π,
+    // W ≈ Ω r, the induction held), so the modal damping is c = ½ ρ a Ω Σ c r Φ² dr and
+    // ζ = c / (2 ω M₁₁), ω the spinning flap mode's (K* at Ω).
+    let b = blades(&sys);
+    let omega_rotor = x0[ROTOR_SPEED];
+    let damping: f64 = s
+        .rotor
+        .elements
+        .iter()
+        .zip(&b.elements)
+        .map(|(e, shapes)| e.chord * e.r * shapes[0][0].powi(2) * e.dr)
+        .sum::<f64>()
+        * 0.5
+        * s.environment.air_density
+        * std::f64::consts::TAU
+        * omega_rotor;
+    let frame = BladeFrame::new(&sys.rotor, 0, 0.0, controller.pitch);
+    let k = b.effective_stiffness(
+        &frame,
+        &sys.rotor.shaft_axis(),
+        omega_rotor,
+        &nalgebra::Vector3::zeros(),
+    );
+    let omega = std::f64::consts::TAU * lowest_hz(&k, &b.mass, [true, true, false]);
+    let estimate = damping / (2.0 * omega * b.mass[(0, 0)]);
+    println!("operating flap 1: ζ {zeta:.3} from the first overshoot, blade-element {estimate:.3}");
+    // Aerodynamic, two orders above the structure's 0.48 %, and within 25 % of the
+    // blade-element estimate, which takes a = 2π (the inboard thick airfoils' slopes are
+    // lower), W ≈ Ω r (W is larger inboard) and leaves out the lift's own term
+    // (2 C_l W ∂W/∂v_x) and the quasi-steady BEM's induction change. Measured: ζ 0.418
+    // against 0.395 (+6 %), and the first overshoot 24 % of the release.
+    assert!(zeta > 0.1, "{zeta}");
+    assert!((zeta / estimate - 1.0).abs() < 0.25, "{zeta} vs {estimate}");
+}
