@@ -584,27 +584,8 @@ fn the_default_step_integrates_the_blade_modes() {
     // Hz rotating, 2π f dt = 0.23) and edge 1 (1.1 Hz, 0.35) to a fraction of a per cent,
     // flap 2 (≈ 2.1 Hz, 0.66) and the collective edge on the spinning shaft (2.25 Hz, 0.71)
     // damped a little by the scheme, well inside its stability limit 2.8.
-    let run_at = |dt: &str| {
-        let s = with_blades(&[
-            "simulation.duration=150",
-            "simulation.transient=30",
-            "wind.ti=0.14",
-            "waves.kind=jonswap",
-            "waves.hs=6",
-            "waves.tp=10",
-            &format!("simulation.dt={dt}"),
-        ]);
-        run(&s, &RunOptions::default())
-    };
-    let (default, half) = (run_at("0.05"), run_at("0.025"));
-    let std = |out: &fowt::cpu::RunOutput, name: &str| {
-        let c = out.record.column(name).expect(name);
-        // The samples after the transient (0.1 s apart), as the statistics take them.
-        let tail = &c[300..];
-        check::all_finite(name, "tail", tail);
-        let mean = tail.iter().sum::<f64>() / tail.len() as f64;
-        (tail.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / tail.len() as f64).sqrt()
-    };
+    use common::design::{run_at, std_after_transient as std};
+    let (default, half) = (run_at(&BLADE_DOFS, "0.05"), run_at(&BLADE_DOFS, "0.025"));
     let mut worst = Worst::new("std change, dt 0.05 against 0.025");
     for channel in ["OoPDefl1", "IPDefl1", "RootMyb1", "RootMxb1", "Q_BF2"] {
         let (a, b) = (std(&default, channel), std(&half, channel));

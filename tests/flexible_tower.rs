@@ -236,27 +236,8 @@ fn the_default_step_integrates_the_tower_modes() {
     // tower modes (0.48 Hz, 2π f dt = 0.15) are integrated to a fraction of a per cent and
     // the second ones (2.7 and 4.0 Hz, 0.84 and 1.26, inside RK4's stability limit 2.8) are
     // damped a little by the scheme.
-    let run_at = |dt: &str| {
-        let s = flexible(&[
-            "simulation.duration=150",
-            "simulation.transient=30",
-            "wind.ti=0.14",
-            "waves.kind=jonswap",
-            "waves.hs=6",
-            "waves.tp=10",
-            &format!("simulation.dt={dt}"),
-        ]);
-        run(&s, &RunOptions::default())
-    };
-    let (default, half) = (run_at("0.05"), run_at("0.025"));
-    let std = |out: &fowt::cpu::RunOutput, name: &str| {
-        let c = out.record.column(name).expect(name);
-        // The samples after the transient (0.1 s apart), as the statistics take them.
-        let tail = &c[300..];
-        check::all_finite(name, "tail", tail);
-        let mean = tail.iter().sum::<f64>() / tail.len() as f64;
-        (tail.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / tail.len() as f64).sqrt()
-    };
+    use common::design::{run_at, std_after_transient as std};
+    let (default, half) = (run_at(&ALL_TOWER, "0.05"), run_at(&ALL_TOWER, "0.025"));
     for (channel, bound) in [
         // The loads a design is sized by, and the first modes: within 0.5 % (measured here:
         // TwrBsMyt −0.05 %, TwrBsMxt −0.29 %, TTDspFA −0.05 %, TTDspSS −0.01 %; over 600 s

@@ -7,6 +7,7 @@
 
 pub mod aero;
 pub mod check;
+pub mod design;
 
 use fowt::gpu::{AdapterChoice, GpuContext};
 
