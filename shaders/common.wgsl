@@ -247,8 +247,18 @@ struct PolarGpu {
     bins_per_rad: f32,
     // Forward steps that always reach the segment from a bin's start.
     steps: u32,
-    _pad0: u32,
-    _pad1: u32,
+    // The HGM unsteady airfoil (unsteady_airfoil.wgsl): its fully separated polar (an entry
+    // of `polars`) or NO_POLAR, α₀ (rad), C_lα (1/rad), C_d(α₀), A₁, A₂, b₁, b₂, T_p, T_f.
+    separated: u32,
+    alpha0: f32,
+    lift_slope: f32,
+    attached_drag: f32,
+    a1: f32,
+    a2: f32,
+    b1: f32,
+    b2: f32,
+    t_p: f32,
+    t_f0: f32,
 }
 
 // One polar row: angle of attack (rad) and coefficients.

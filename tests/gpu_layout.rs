@@ -166,8 +166,16 @@ fn rust_layouts() -> Vec<RustLayout> {
             bins,
             bins_per_rad,
             steps,
-            _pad0,
-            _pad1
+            separated,
+            alpha0,
+            lift_slope,
+            attached_drag,
+            a1,
+            a2,
+            b1,
+            b2,
+            t_p,
+            t_f0
         }),
         rust_layout!(PolarRow { alpha, cl, cd, cm }),
         rust_layout!(RotorStateGpu {

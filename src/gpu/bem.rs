@@ -29,11 +29,12 @@ use crate::gpu::context::{GpuContext, GpuError};
 use crate::gpu::layout::{
     BEM_AXIAL_DRAG, BEM_DYNAMIC_INFLOW, BEM_HUB_LOSS, BEM_SKEWED_WAKE, BEM_SWIRL,
     BEM_TANGENTIAL_DRAG, BEM_TIP_LOSS, BEM_TOWER_POTENTIAL, BEM_TOWER_SHADOW, BemInput, BemOutput,
-    BemParams, BladeElementGpu, ElementOutput, PolarGpu, PolarRow,
+    BemParams, BladeElementGpu, ElementOutput, NO_POLAR, PolarGpu, PolarRow,
 };
 use crate::model::airfoil::Polar;
 use crate::model::bem::{BRENT_ITERATIONS, MIN_VELOCITY, Rotor};
 use crate::model::tower_influence::Tower;
+use crate::model::unsteady_airfoil::HgmAirfoil;
 use std::f64::consts::PI;
 use thiserror::Error;
 
@@ -146,14 +147,41 @@ struct PolarTables {
     bins: Vec<u32>,
 }
 
-/// The rotor's polars as [`PolarTables`].
-fn polar_tables(polars: &[Polar]) -> Result<PolarTables, BemError> {
-    let PolarTables {
-        mut heads,
-        mut rows,
-        mut bins,
-    } = PolarTables::default();
+/// The rotor's polars as [`PolarTables`], and after them the fully separated polar of each
+/// that has an HGM unsteady airfoil in `unsteady` (empty with the model off), which its head's
+/// [`PolarGpu::separated`] names.
+fn polar_tables(
+    polars: &[Polar],
+    unsteady: &[Option<HgmAirfoil>],
+) -> Result<PolarTables, BemError> {
+    let mut tables = PolarTables::default();
     for polar in polars {
+        tables.push(polar)?;
+    }
+    for (p, foil) in unsteady.iter().enumerate() {
+        let Some(foil) = foil else { continue };
+        let c = foil.unsteady_coefficients();
+        tables.heads[p] = PolarGpu {
+            separated: tables.heads.len() as u32,
+            alpha0: foil.alpha0 as f32,
+            lift_slope: foil.lift_slope as f32,
+            attached_drag: foil.attached_drag() as f32,
+            a1: c.a1 as f32,
+            a2: c.a2 as f32,
+            b1: c.b1 as f32,
+            b2: c.b2 as f32,
+            t_p: c.t_p as f32,
+            t_f0: c.t_f0 as f32,
+            ..tables.heads[p]
+        };
+        tables.push(foil.separated_polar())?;
+    }
+    Ok(tables)
+}
+
+impl PolarTables {
+    /// Appends `polar`'s head, rows and bins (no unsteady data).
+    fn push(&mut self, polar: &Polar) -> Result<(), BemError> {
         let n = polar.alpha.len();
         if n < 2 || polar.cl.len() != n || polar.cd.len() != n || polar.cm.len() != n {
             return Err(BemError::InvalidRotor(
@@ -167,24 +195,25 @@ fn polar_tables(polars: &[Polar]) -> Result<PolarTables, BemError> {
             ));
         }
         let index = GpuPolarIndex::new(&alpha);
-        heads.push(PolarGpu {
-            first_row: rows.len() as u32,
+        self.heads.push(PolarGpu {
+            first_row: self.rows.len() as u32,
             rows: n as u32,
-            first_bin: bins.len() as u32,
+            first_bin: self.bins.len() as u32,
             bins: index.below.len() as u32,
             bins_per_rad: index.bins_per_rad,
             steps: index.steps,
+            separated: NO_POLAR,
             ..Default::default()
         });
-        rows.extend((0..n).map(|i| PolarRow {
+        self.rows.extend((0..n).map(|i| PolarRow {
             alpha: alpha[i],
             cl: polar.cl[i] as f32,
             cd: polar.cd[i] as f32,
             cm: polar.cm[i] as f32,
         }));
-        bins.extend(index.below);
+        self.bins.extend(index.below);
+        Ok(())
     }
-    Ok(PolarTables { heads, rows, bins })
 }
 
 /// The tower's stations for `shaders/bem.wgsl` (`tower_section`): one row per station,
@@ -253,7 +282,7 @@ impl RotorData {
                 "tower stations need one diameter and drag coefficient each",
             ));
         }
-        let tables = polar_tables(&rotor.polars)?;
+        let tables = polar_tables(&rotor.polars, &rotor.unsteady_airfoils)?;
         let flag = |on: bool, bit: u32| if on { bit } else { 0 };
         let params = BemParams {
             blades: rotor.num_blades as u32,

@@ -21,7 +21,7 @@ use crate::gpu::layout::{
     BEM_AXIAL_DRAG, BEM_DYNAMIC_INFLOW, BEM_HUB_LOSS, BEM_SKEWED_WAKE, BEM_SWIRL,
     BEM_TANGENTIAL_DRAG, BEM_TIP_LOSS, BEM_TOWER_POTENTIAL, BEM_TOWER_SHADOW,
     CONTROLLER_CONSTANT_POWER, CONTROLLER_CONSTANT_TORQUE, LINE_INVALID_GEOMETRY,
-    LINE_NOT_CONVERGED, LINE_OK, NO_FIELD, SIM_CAUSE_FIELD_WINDOW, SIM_CAUSE_HEAVE,
+    LINE_NOT_CONVERGED, LINE_OK, NO_FIELD, NO_POLAR, SIM_CAUSE_FIELD_WINDOW, SIM_CAUSE_HEAVE,
     SIM_CAUSE_MOORING, SIM_CAUSE_NONE, SIM_CAUSE_NOT_FINITE, SIM_CAUSE_PITCH, SIM_CAUSE_ROLL,
     SIM_CAUSE_ROTOR_SPEED, SIM_CAUSE_SINGULAR, SIM_DIVERGED, SIM_DONE, SIM_NOT_KEPT, SIM_PHASE_K1,
     SIM_PHASE_SAMPLE, SIM_RUNNING,
@@ -33,6 +33,7 @@ use crate::model::coupled::{ELEMENT_STATES, MECHANICAL_LEN, SYSTEM_DOFS};
 use crate::model::dynamic_inflow::{MAX_DISC_INDUCTION, MAX_TAU1, MIN_DISC_SPEED, OYE_COUPLING};
 use crate::model::skew::PITT_PETERS;
 use crate::model::tower_influence::{FAR_CLEARANCE, MAX_SHADOW_DEFICIT, NEAR_CLEARANCE};
+use crate::model::unsteady_airfoil::{MAX_TU_OMEGA, MIN_SPEED, TU_RANGE};
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI, TAU};
 
 /// The bind group of the model: read-only, shared by all realisations.
@@ -261,6 +262,7 @@ pub fn table() -> Vec<Constant> {
         SIM_CAUSE_SINGULAR,
         SIM_CAUSE_FIELD_WINDOW,
         NO_FIELD,
+        NO_POLAR,
         CONTROLLER_CONSTANT_POWER,
         CONTROLLER_CONSTANT_TORQUE,
         // Bind groups and bindings.
@@ -319,6 +321,10 @@ pub fn table() -> Vec<Constant> {
         MAX_DISC_INDUCTION,
         MIN_DISC_SPEED,
         MAX_TAU1,
+        // Unsteady airfoil (src/model/unsteady_airfoil.rs).
+        TU_RANGE,
+        MIN_SPEED,
+        MAX_TU_OMEGA,
         // Skewed wake (src/model/skew.rs).
         PITT_PETERS,
         // Tower influence (src/model/tower_influence.rs).

@@ -428,11 +428,32 @@ pub struct PolarGpu {
     pub bins_per_rad: f32,
     /// Forward steps that always reach the segment from a bin's start.
     pub steps: u32,
-    /// Padding.
-    pub _pad0: u32,
-    /// Padding.
-    pub _pad1: u32,
+    /// The HGM unsteady airfoil's fully separated polar (C_l,fs; another entry of the
+    /// table), or [`NO_POLAR`] for a polar without unsteady data and for the separated
+    /// polars themselves ([`HgmAirfoil`](crate::model::unsteady_airfoil::HgmAirfoil)).
+    pub separated: u32,
+    /// The HGM zero-lift angle α₀ of the table, rad.
+    pub alpha0: f32,
+    /// The HGM attached-flow lift slope C_lα, 1/rad.
+    pub lift_slope: f32,
+    /// The static C_d at α₀.
+    pub attached_drag: f32,
+    /// Wagner constant A₁.
+    pub a1: f32,
+    /// Wagner constant A₂.
+    pub a2: f32,
+    /// Wagner constant b₁.
+    pub b1: f32,
+    /// Wagner constant b₂.
+    pub b2: f32,
+    /// Leading-edge pressure time constant T_p.
+    pub t_p: f32,
+    /// Separation-point time constant T_f.
+    pub t_f0: f32,
 }
+
+/// [`PolarGpu::separated`]: no unsteady data.
+pub const NO_POLAR: u32 = u32::MAX;
 
 /// One row of a polar, f32.
 #[repr(C)]

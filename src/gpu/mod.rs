@@ -39,6 +39,8 @@ pub const WAVES_WGSL: &str = include_str!("../../shaders/waves.wgsl");
 pub const MORISON_WGSL: &str = include_str!("../../shaders/morison.wgsl");
 /// `shaders/airfoil.wgsl`: polar interpolation.
 pub const AIRFOIL_WGSL: &str = include_str!("../../shaders/airfoil.wgsl");
+/// `shaders/unsteady_airfoil.wgsl`: the HGM unsteady airfoil (needs [`AIRFOIL_WGSL`]).
+pub const UNSTEADY_AIRFOIL_WGSL: &str = include_str!("../../shaders/unsteady_airfoil.wgsl");
 /// `shaders/dynamic_inflow.wgsl`: Øye's dynamic-inflow filter and its states on the device.
 pub const DYNAMIC_INFLOW_WGSL: &str = include_str!("../../shaders/dynamic_inflow.wgsl");
 /// `shaders/bem.wgsl`: the BEM model functions (needs [`AIRFOIL_WGSL`],
@@ -113,7 +115,13 @@ pub fn morison_source() -> String {
 
 /// The standalone BEM kernel.
 pub fn bem_source() -> String {
-    shader_source(&[AIRFOIL_WGSL, DYNAMIC_INFLOW_WGSL, BEM_WGSL, kernels::BEM])
+    shader_source(&[
+        AIRFOIL_WGSL,
+        UNSTEADY_AIRFOIL_WGSL,
+        DYNAMIC_INFLOW_WGSL,
+        BEM_WGSL,
+        kernels::BEM,
+    ])
 }
 
 /// The standalone buoyancy kernel.
@@ -136,6 +144,7 @@ pub fn wind_kernel_source() -> String {
 pub fn simulation_source(entry: &str) -> String {
     shader_source(&[
         AIRFOIL_WGSL,
+        UNSTEADY_AIRFOIL_WGSL,
         DYNAMIC_INFLOW_WGSL,
         BEM_WGSL,
         CATENARY_WGSL,

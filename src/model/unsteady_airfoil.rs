@@ -236,6 +236,21 @@ impl HgmAirfoil {
         &self.steady
     }
 
+    /// The fully separated polar: C_l,fs per row, the static C_d and C_m.
+    pub fn separated_polar(&self) -> &Polar {
+        &self.separated
+    }
+
+    /// The unsteady coefficients the airfoil was prepared with.
+    pub fn unsteady_coefficients(&self) -> &UnsteadyCoefficients {
+        &self.coefficients
+    }
+
+    /// The static C_d at α₀ (the drag of attached flow, in the unsteady C_d's separation term).
+    pub fn attached_drag(&self) -> f64 {
+        self.steady.coefficients(self.alpha0).cd
+    }
+
     /// C_l,inv = C_lα (α − α₀), with α − α₀ wrapped into [−π, π).
     fn inviscid(&self, alpha: f64) -> f64 {
         self.lift_slope * wrap_angle(alpha - self.alpha0)
@@ -301,7 +316,7 @@ impl HgmAirfoil {
         let x4 = state.separation.clamp(0.0, 1.0);
         let (f_e, sep) = self.separation(alpha_e);
         let circulatory = x4 * self.inviscid(alpha_e) + (1.0 - x4) * sep.cl;
-        let cd0 = self.steady.coefficients(self.alpha0).cd;
+        let cd0 = self.attached_drag();
         let drag_sep = (f_e.sqrt() - x4.sqrt()) / 2.0 - (f_e - x4) / 4.0;
         Coefficients {
             cl: circulatory + PI * tu_omega,
