@@ -494,4 +494,67 @@ mod tests {
             assert_eq!(lookup(a), alpha.partition_point(|&x| x <= a), "alpha {a}");
         }
     }
+
+    /// An HGM polar's head names its fully separated polar, appended after the static
+    /// polars with the CPU's C_l,fs rows and its own index empty; a polar without unsteady
+    /// data keeps [`NO_POLAR`].
+    #[test]
+    fn unsteady_polars_name_their_separated_polar() {
+        use crate::model::unsteady_airfoil::UnsteadyCoefficients;
+        let alpha: Vec<f64> = (-36..=36)
+            .map(|k| f64::from(k) * 5f64.to_radians())
+            .collect();
+        let cl: Vec<f64> = alpha
+            .iter()
+            .map(|&a| {
+                if a.abs() <= 0.18 {
+                    2.0 * PI * a
+                } else {
+                    0.5 * (2.0 * a).sin()
+                }
+            })
+            .collect();
+        let n = alpha.len();
+        let polar = Polar {
+            name: "plate".into(),
+            alpha,
+            cl,
+            cd: vec![0.01; n],
+            cm: vec![0.0; n],
+        };
+        let coefficients = UnsteadyCoefficients {
+            alpha0_deg: 0.0,
+            alpha1_deg: 10.0,
+            alpha2_deg: -10.0,
+            t_f0: 3.0,
+            t_p: 1.7,
+            a1: 0.3,
+            a2: 0.7,
+            b1: 0.14,
+            b2: 0.53,
+        };
+        let foil = HgmAirfoil::new(&polar, coefficients).unwrap();
+        let tables = polar_tables(&[polar.clone(), polar], &[None, Some(foil.clone())]).unwrap();
+        let heads = &tables.heads;
+        assert_eq!(heads.len(), 3);
+        assert_eq!(
+            (heads[0].separated, heads[2].separated),
+            (NO_POLAR, NO_POLAR)
+        );
+        assert_eq!(heads[1].separated, 2);
+        assert_eq!(heads[1].lift_slope, foil.lift_slope as f32);
+        assert_eq!(heads[1].t_p, 1.7f32);
+        assert_eq!(heads[1].attached_drag, 0.01f32);
+        let first = heads[2].first_row as usize;
+        let separated: Vec<f32> = tables.rows[first..first + n].iter().map(|r| r.cl).collect();
+        let expected: Vec<f32> = foil
+            .separated_polar()
+            .cl
+            .iter()
+            .map(|&c| c as f32)
+            .collect();
+        assert_eq!(separated, expected);
+        // Attached rows (f = 1 at 5°, row 37) take C_l / 2 (HGM eq. 61's limit), not C_l.
+        assert_eq!(separated[37], tables.rows[37].cl / 2.0);
+    }
 }
