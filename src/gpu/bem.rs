@@ -500,40 +500,10 @@ mod tests {
     /// data keeps [`NO_POLAR`].
     #[test]
     fn unsteady_polars_name_their_separated_polar() {
-        use crate::model::unsteady_airfoil::UnsteadyCoefficients;
-        let alpha: Vec<f64> = (-36..=36)
-            .map(|k| f64::from(k) * 5f64.to_radians())
-            .collect();
-        let cl: Vec<f64> = alpha
-            .iter()
-            .map(|&a| {
-                if a.abs() <= 0.18 {
-                    2.0 * PI * a
-                } else {
-                    0.5 * (2.0 * a).sin()
-                }
-            })
-            .collect();
-        let n = alpha.len();
-        let polar = Polar {
-            name: "plate".into(),
-            alpha,
-            cl,
-            cd: vec![0.01; n],
-            cm: vec![0.0; n],
-        };
-        let coefficients = UnsteadyCoefficients {
-            alpha0_deg: 0.0,
-            alpha1_deg: 10.0,
-            alpha2_deg: -10.0,
-            t_f0: 3.0,
-            t_p: 1.7,
-            a1: 0.3,
-            a2: 0.7,
-            b1: 0.14,
-            b2: 0.53,
-        };
-        let foil = HgmAirfoil::new(&polar, coefficients).unwrap();
+        use crate::model::unsteady_airfoil::tests::{coefficients, flat_plate};
+        let polar = flat_plate();
+        let n = polar.alpha.len();
+        let foil = HgmAirfoil::new(&polar, coefficients()).unwrap();
         let tables = polar_tables(&[polar.clone(), polar], &[None, Some(foil.clone())]).unwrap();
         let heads = &tables.heads;
         assert_eq!(heads.len(), 3);

@@ -420,10 +420,11 @@ fn fully_separated_lift(
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
-    fn coefficients() -> UnsteadyCoefficients {
+    /// Coefficients of the unit tests' airfoils (the GPU's upload test shares them).
+    pub(crate) fn coefficients() -> UnsteadyCoefficients {
         UnsteadyCoefficients {
             alpha0_deg: 0.0,
             alpha1_deg: 10.0,
@@ -451,10 +452,8 @@ mod tests {
         assert!(bad.validate().unwrap_err().starts_with("a1 + a2"));
     }
 
-    #[test]
-    fn flat_plate_is_fully_attached() {
-        // C_l = 2π α over ±10°, stalled (C_l = 0.5 sin 2α) outside: f = 1 inside, and the
-        // Kirchhoff f of the stalled rows is below 1.
+    /// C_l = 2π α over ±10°, stalled (C_l = 0.5 sin 2α) outside, every 5°.
+    pub(crate) fn flat_plate() -> Polar {
         let alpha: Vec<f64> = (-36..=36)
             .map(|k| f64::from(k) * 5f64.to_radians())
             .collect();
@@ -469,13 +468,19 @@ mod tests {
             })
             .collect();
         let n = alpha.len();
-        let polar = Polar {
+        Polar {
             name: "plate".into(),
             alpha,
             cl,
             cd: vec![0.01; n],
             cm: vec![0.0; n],
-        };
+        }
+    }
+
+    #[test]
+    fn flat_plate_is_fully_attached() {
+        // f = 1 inside ±10°, and the Kirchhoff f of the stalled rows is below 1.
+        let polar = flat_plate();
         let foil = HgmAirfoil::new(&polar, coefficients()).unwrap();
         assert!(foil.alpha0.abs() < 1e-15);
         assert!((foil.lift_slope - 2.0 * PI).abs() < 1e-12);
