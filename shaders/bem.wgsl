@@ -496,7 +496,9 @@ struct ElementSolve {
 // `skew`: the rotor's skew angle χ₀ and this element's azimuth from the downwind position
 // (`RotorFrame`), used under BEM_SKEWED_WAKE. `filtered`: the dynamic-inflow filter's states,
 // whose W the loads use under BEM_DYNAMIC_INFLOW (src/model/bem.rs "Dynamic inflow").
-fn solve_element(element: BladeElementGpu, pitch: f32, vx: f32, vy: f32, previous: f32, warm: bool, skew: vec2<f32>, filtered: InflowState) -> ElementSolve {
+// `foil`: the element's HGM states, whose C_l, C_d the loads use under BEM_UNSTEADY_AIRFOIL
+// where its polar has unsteady data (src/model/bem.rs "Unsteady airfoil").
+fn solve_element(element: BladeElementGpu, pitch: f32, vx: f32, vy: f32, previous: f32, warm: bool, skew: vec2<f32>, filtered: InflowState, foil: HgmState) -> ElementSolve {
     let theta = element.twist + pitch;
     var phi: f32;
     var at: Induction;
@@ -556,6 +558,10 @@ fn solve_element(element: BladeElementGpu, pitch: f32, vx: f32, vy: f32, previou
     let ux = vx * (1.0 - a);
     let uy = vy * (1.0 + a_prime);
     let w = sqrt(ux * ux + uy * uy);
+    // The induction solve keeps the static polar; the loads take HGM's at the final α and W.
+    if (bem.flags & BEM_UNSTEADY_AIRFOIL) != 0u && has_unsteady_data(element.polar) {
+        coef = hgm_coefficients(element.polar, foil, rigid_section(phi - theta, w, element.chord));
+    }
     let sn = sin(phi);
     let c = cos(phi);
     let q = 0.5 * bem.air_density * w * w * element.chord;
@@ -613,9 +619,10 @@ fn blade_axes_of(input: BemInput, blade: u32) -> BladeAxes {
 // (`free_stream`, which the entry point defines: the sheared profile, or the field where the
 // simulation kernel has one, src/model/wind.rs `FreeStream::velocity_at`) minus its
 // velocity from platform motion and rotor rotation. Returns its solution (warm-started from
-// `previous` when `warm`, with the filter states `filtered` under BEM_DYNAMIC_INFLOW); its
-// force over the element, body axes, is `element_force`.
-fn element_load(input: BemInput, frame: RotorFrame, axes: BladeAxes, i: u32, previous: f32, warm: bool, filtered: InflowState) -> ElementSolve {
+// `previous` when `warm`, with the filter states `filtered` under BEM_DYNAMIC_INFLOW and the
+// HGM states `foil` under BEM_UNSTEADY_AIRFOIL); its force over the element, body axes, is
+// `element_force`.
+fn element_load(input: BemInput, frame: RotorFrame, axes: BladeAxes, i: u32, previous: f32, warm: bool, filtered: InflowState, foil: HgmState) -> ElementSolve {
     let element = elements[i];
     let p = bem.apex.xyz + axes.span * element.r;
     let arm = frame.rot * p;
@@ -627,7 +634,7 @@ fn element_load(input: BemInput, frame: RotorFrame, axes: BladeAxes, i: u32, pre
     let vx = dot(v_rel, axes.normal);
     let vy = -dot(v_rel, axes.tangential);
     let skew = vec2<f32>(frame.skew, axes.azimuth - frame.downwind);
-    var sol = solve_element(element, input.rotor.pitch, vx, vy, previous, warm, skew, filtered);
+    var sol = solve_element(element, input.rotor.pitch, vx, vy, previous, warm, skew, filtered, foil);
     sol.normal_speed = dot(v_rel, frame.xs);
     return sol;
 }
@@ -685,11 +692,14 @@ fn rotor_sum_add(a: RotorSum, b: RotorSum) -> RotorSum {
 // inflow angle goes to `bem_phi` (at `scratch_slot`, which the entry point lays out); with
 // `warm`, the solve starts from the one there (`RotorLoads`' warm start on the CPU). Under
 // BEM_DYNAMIC_INFLOW the loads use the filter's states at the RK4 stage that evaluates at
-// x + h k_prev (dynamic_inflow.wgsl) and each element's W_qs goes to `inflow`.
+// x + h k_prev (dynamic_inflow.wgsl) and each element's W_qs goes to `inflow`; under
+// BEM_UNSTEADY_AIRFOIL they use the HGM states at that stage and each element's α and W go
+// to `airfoil` (unsteady_airfoil.wgsl).
 fn rotor_sum(input: BemInput, r: u32, warm: bool, first: u32, stride: u32, h: f32) -> RotorSum {
     let frame = rotor_frame(input);
     let n = bem.blades * bem.elements;
     let dynamic = (bem.flags & BEM_DYNAMIC_INFLOW) != 0u;
+    let unsteady = (bem.flags & BEM_UNSTEADY_AIRFOIL) != 0u;
     var sum: RotorSum;
     for (var k = first; k < n; k += stride) {
         let blade = k / bem.elements;
@@ -700,9 +710,16 @@ fn rotor_sum(input: BemInput, r: u32, warm: bool, first: u32, stride: u32, h: f3
         if dynamic {
             filtered = inflow_stage_state(r, k, h, n);
         }
-        let solve = element_load(input, frame, axes, i, bem_phi[slot], warm, filtered);
+        var foil: HgmState;
+        if unsteady {
+            foil = airfoil_stage_state(r, k, h, n);
+        }
+        let solve = element_load(input, frame, axes, i, bem_phi[slot], warm, filtered, foil);
         let sol = solve.out;
         bem_phi[slot] = sol.phi;
+        if unsteady {
+            airfoil[airfoil_slot(r, k, AIRFOIL_SECTION, n)] = vec4<f32>(sol.alpha, sol.relative_speed, 0.0, 0.0);
+        }
         if dynamic {
             inflow[inflow_slot(r, k, INFLOW_QUASI_STEADY, n)] = vec4<f32>(solve.quasi_steady_induced, 0.0, 0.0);
             sum.disc_axial_induction += solve.quasi_steady_a;

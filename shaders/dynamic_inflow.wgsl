@@ -76,21 +76,15 @@ fn inflow_inductions(s: InflowState, vx: f32, vy: f32, min_velocity: f32) -> vec
     return out;
 }
 
-// Block `block` of element k of realisation r among `elements` per rotor: realisation-major
-// in both decompositions, so that the host lays out the start (src/gpu/simulation/upload.rs
-// `inflow_start`) without knowing the entry point.
+// Block `block` of element k of realisation r among `elements` per rotor (`element_block`).
 fn inflow_slot(r: u32, k: u32, block: u32, elements: u32) -> u32 {
-    return (r * INFLOW_BLOCKS + block) * elements + k;
+    return element_block(r, k, block, INFLOW_BLOCKS, elements);
 }
 
-// Element k's states at the RK4 stage that evaluates at x + h k_prev (h = c_s dt; 0 for the
-// first stage and a sample).
+// Element k's states at the RK4 stage that evaluates at x + h k_prev (`at_stage`).
 fn inflow_stage_state(r: u32, k: u32, h: f32, elements: u32) -> InflowState {
-    var x = inflow[inflow_slot(r, k, INFLOW_STATE, elements)];
-    if h != 0.0 {
-        x += h * inflow[inflow_slot(r, k, INFLOW_K_PREV, elements)];
-    }
-    return inflow_state(x);
+    let x = inflow[inflow_slot(r, k, INFLOW_STATE, elements)];
+    return inflow_state(at_stage(x, inflow[inflow_slot(r, k, INFLOW_K_PREV, elements)], h));
 }
 
 // RK4 stage `stage` (1..4, weight `weight`, evaluated at x + h k_prev) of realisation r's
@@ -108,33 +102,13 @@ fn inflow_take_stage(r: u32, stage: u32, h: f32, weight: f32, sum: RotorSum) {
         let d = inflow_array(inflow_derivative(x, qs, tau));
         inflow[inflow_slot(r, k, INFLOW_K_PREV, n)] = d;
         let at = inflow_slot(r, k, INFLOW_K_SUM, n);
-        var k_sum = vec4<f32>(0.0);
-        if stage > 1u {
-            k_sum = inflow[at];
-        }
-        inflow[at] = k_sum + weight * d;
+        inflow[at] = stage_sum(inflow[at], stage, weight, d);
     }
 }
 
-// The end of a step for realisation r's filter states, x + dt/6 Σ w_s k_s, written when
-// every new state is finite; else the index of the first one that is not in the CPU's state
-// vector (src/model/coupled.rs `INFLOW`, as src/model/divergence.rs `absurd` reports it),
-// and nothing written.
-fn inflow_finish(r: u32, dt: f32) -> i32 {
-    let n = bem.blades * bem.elements;
-    for (var k = 0u; k < n; k++) {
-        let x = inflow[inflow_slot(r, k, INFLOW_STATE, n)]
-            + dt / 6.0 * inflow[inflow_slot(r, k, INFLOW_K_SUM, n)];
-        for (var j = 0u; j < 4u; j++) {
-            // No isnan in WGSL (check_state says why).
-            if !(abs(x[j]) <= 3.4e38) {
-                return i32(MECHANICAL_LEN + ELEMENT_STATES * k + j);
-            }
-        }
-    }
-    for (var k = 0u; k < n; k++) {
-        let at = inflow_slot(r, k, INFLOW_STATE, n);
-        inflow[at] += dt / 6.0 * inflow[inflow_slot(r, k, INFLOW_K_SUM, n)];
-    }
-    return -1;
+// Element k's filter states at the end of the step, x + dt/6 Σ w_s k_s (written by
+// kernels/simulate.wgsl `aero_finish` once every new state is finite).
+fn inflow_end(r: u32, k: u32, dt: f32, elements: u32) -> vec4<f32> {
+    return inflow[inflow_slot(r, k, INFLOW_STATE, elements)]
+        + dt / 6.0 * inflow[inflow_slot(r, k, INFLOW_K_SUM, elements)];
 }

@@ -6,7 +6,6 @@
 
 use crate::cpu::CpuRunner;
 use crate::ensemble::Runner;
-use crate::gpu::bem;
 use crate::gpu::context::{AdapterChoice, GpuContext, GpuError};
 use crate::gpu::simulation::{Decomposition, Simulator};
 use crate::scenario::Scenario;
@@ -57,21 +56,20 @@ pub struct Opened {
 }
 
 /// Opens the runner of `choice` for `scenario`: `gpu` fails with the adapter's error or the
-/// scenario's reason the GPU cannot run it ([`bem::gpu_refusal`]: the rotor's unsteady
-/// aerodynamics; and the flexible blades; full wind fields run on both), `auto` falls back to the CPU and names the
-/// reason.
+/// scenario's reason the GPU cannot run it (the flexible blades; every aerodynamic option
+/// and full wind fields run on both), `auto` falls back to the CPU and names the reason.
 pub fn open(choice: &Choice, scenario: &Scenario) -> Result<Opened, GpuError> {
     let threads = rayon::current_num_threads();
     let cpu = |why: String| Opened {
         runner: Box::new(CpuRunner),
         description: format!("{why}running on the CPU with {threads} threads"),
     };
-    let refusal = bem::gpu_refusal(&scenario.rotor)
-        .or(scenario.blades.is_some().then_some(
+    let refusal = scenario.blades.is_some().then(|| {
+        String::from(
             "model.dofs.flap1, model.dofs.flap2 and model.dofs.edge1 (the flexible blades) \
              run on the CPU only (the GPU has no blade DOFs yet)",
-        ))
-        .map(String::from);
+        )
+    });
     match (choice.backend, refusal) {
         (Backend::Cpu, _) => Ok(cpu("backend cpu: ".into())),
         (Backend::Gpu, Some(why)) => Err(GpuError::Model(why)),

@@ -10,83 +10,25 @@
 
 mod common;
 
-use common::check::{Worst, largest, smallest, zip};
-use common::{DECOMPOSITIONS, RuntimeDir, context, seed};
+use common::check::{Worst, largest, zip};
+use common::{
+    AERO_CHANNELS, DECOMPOSITIONS, RuntimeDir, context, cpu_first_step, range_difference,
+    rated_turbulence, run_kept, seed,
+};
 use fowt::backend::{self, Backend, Choice};
 use fowt::cpu::CpuRunner;
-use fowt::ensemble::{self, Prepared, Realisation, prepare_batch};
+use fowt::ensemble::{Prepared, prepare_batch};
 use fowt::gpu::simulation::Simulator;
-use fowt::model::coupled::{self, Inputs, System, Workspace};
+use fowt::model::coupled;
 use fowt::model::dynamic_inflow::{TimeConstants, tau1};
-use fowt::model::rk4;
-use fowt::output::{Record, Status};
-use fowt::scenario::{self, Scenario};
-use std::path::Path;
+use fowt::scenario::Scenario;
 
 /// Realisations per run.
 const REALISATIONS: u64 = 2;
 
-/// Channels compared: the rotor's loads the filter changes, the blade pitch they drive, the
-/// platform's response.
-const CHANNELS: [&str; 6] = [
-    "RtAeroFxh",
-    "RotTorq",
-    "RootMyb1",
-    "BldPitch1",
-    "RotSpeed",
-    "PtfmPitch",
-];
-
-/// The OC3 turbine trimmed at rated wind in turbulence (TI 0.14), still water, 30 s sampled
-/// every 0.1 s, with the scenario seed `seed` and `extra` overrides.
+/// [`rated_turbulence`] for 30 s, with `extra` overrides.
 fn load_case(seed: u64, extra: &[&str]) -> Scenario {
-    let mut sets = vec![
-        "simulation.duration=30".to_string(),
-        "simulation.output_dt=0.1".into(),
-        format!("seed={seed}"),
-        "wind.ti=0.14".into(),
-        "waves.kind=still".into(),
-    ];
-    sets.extend(extra.iter().map(|s| s.to_string()));
-    scenario::load(Path::new("scenarios/oc3_hywind.toml"), &sets).expect("load case")
-}
-
-fn run(runner: &impl ensemble::Runner, s: &Scenario) -> Vec<Realisation> {
-    let indices: Vec<u64> = (0..REALISATIONS).collect();
-    let out = ensemble::run(runner, s, &indices, &indices).expect("run");
-    assert_eq!(out.len(), indices.len(), "realisations");
-    for r in &out {
-        assert_eq!(r.status, Status::Ok, "realisation {}", r.index);
-    }
-    out
-}
-
-fn series<'a>(r: &'a Realisation, channel: &str) -> &'a [f64] {
-    let record: &Record = r.series.as_ref().expect("kept");
-    record.column(channel).expect("channel")
-}
-
-/// The largest difference of `channel` between the runs `a` and `b`, sample by sample, of
-/// the channel's range in `b` over each realisation.
-fn difference(
-    what: &str,
-    channel: &str,
-    a: &[Realisation],
-    b: &[Realisation],
-) -> Worst<(u64, usize)> {
-    let mut worst = Worst::new(format!(
-        "{what} {channel}, of its range (realisation, sample)"
-    ));
-    for (x, y) in zip("realisations", a, b) {
-        assert_eq!(x.index, y.index, "realisation order");
-        let (sx, sy) = (series(x, channel), series(y, channel));
-        let samples = format!("{channel} samples of realisation {}", y.index);
-        let range = largest(&samples, sy.iter().copied()) - smallest(&samples, sy.iter().copied());
-        for (k, (u, v)) in zip(&samples, sx, sy).enumerate() {
-            worst.compare(*u, *v, range.max(f64::MIN_POSITIVE), (y.index, k));
-        }
-    }
-    worst
+    rated_turbulence(seed, &[&["simulation.duration=30"], extra].concat())
 }
 
 /// Bound on the GPU's difference from the CPU, of the channel's range over the realisation:
@@ -98,24 +40,12 @@ const PARITY: f64 = 1e-3;
 /// of the range (the dynamic run's loads leave the quasi-steady run's within seconds).
 const EFFECT_MARGIN: f64 = 10.0;
 
-/// The filter states of prepared realisation `p` after one RK4 step on the CPU, under the
-/// prepared controller's commands (the controller first acts at the second step, as in
-/// src/cpu/mod.rs `simulate`), and the bound of [`one_step_filter_states`] for it.
+/// The filter states of prepared realisation `p` after one RK4 step on the CPU
+/// ([`cpu_first_step`]), and the bound of [`one_step_filter_states`] for it.
 fn cpu_step(p: &Prepared) -> (coupled::State, f64) {
-    let sys = System::new(&p.scenario);
-    let mut ws = Workspace::new(&sys);
-    let inputs = Inputs {
-        sea: &p.sea,
-        wind: &p.wind,
-        generator_torque: p.controller.torque,
-        pitch: p.controller.pitch,
-        rotor_locked: false,
-    };
-    let dt = p.scenario.simulation.dt;
-    coupled::derivative(&sys, &inputs, 0.0, &p.state, &mut ws).expect("CPU derivative");
-    let loads = &ws.rotor;
+    let (x1, loads) = cpu_first_step(p);
     let t1 = tau1(
-        sys.rotor.tip_radius,
+        p.scenario.rotor.tip_radius,
         loads.disc_axial_induction,
         loads.disc_normal_speed,
     );
@@ -127,11 +57,7 @@ fn cpu_step(p: &Prepared) -> (coupled::State, f64) {
             .iter()
             .flat_map(|e| e.quasi_steady_induced.map(f64::abs)),
     );
-    let bound = W_QS_ERROR * w_qs * dt / fastest;
-    let x1 = rk4::step(&p.state, 0.0, dt, |t, x| {
-        coupled::derivative(&sys, &inputs, t, x, &mut ws)
-    })
-    .expect("CPU step");
+    let bound = W_QS_ERROR * w_qs * p.scenario.simulation.dt / fastest;
     (x1, bound)
 }
 
@@ -215,18 +141,18 @@ fn dynamic_inflow_trajectories_match_the_cpu() {
         ..Choice::default()
     };
     backend::open(&choice, &dynamic).expect("the GPU runs dynamic inflow");
-    let cpu = run(&CpuRunner, &dynamic);
-    let quasi = run(&CpuRunner, &load_case(seed, &[]));
+    let cpu = run_kept(&CpuRunner, &dynamic, REALISATIONS);
+    let quasi = run_kept(&CpuRunner, &load_case(seed, &[]), REALISATIONS);
     for d in DECOMPOSITIONS {
         println!("{d}");
         let sim = Simulator::with_decomposition(&ctx, d);
         one_step_filter_states(&sim, seed);
         let started = std::time::Instant::now();
-        let gpu = run(&sim, &dynamic);
+        let gpu = run_kept(&sim, &dynamic, REALISATIONS);
         println!("GPU {:.1} s wall", started.elapsed().as_secs_f64());
-        for channel in CHANNELS {
-            let parity = difference("GPU vs CPU", channel, &gpu, &cpu);
-            let effect = difference("CPU dynamic vs quasi-steady", channel, &cpu, &quasi);
+        for channel in AERO_CHANNELS {
+            let parity = range_difference("GPU vs CPU", channel, &gpu, &cpu);
+            let effect = range_difference("CPU dynamic vs quasi-steady", channel, &cpu, &quasi);
             println!("{parity}\n{effect}");
             parity.assert_within(PARITY);
             // The filter's effect is well above the parity error: a GPU that ignored the

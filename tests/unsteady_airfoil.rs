@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::aero::{Trimmed, aero_only, assert_cpu_only, assert_dynamic_stall_loop, scenario};
+use common::aero::{Trimmed, aero_only, assert_dynamic_stall_loop, scenario};
 use common::check::{Worst, largest, zip};
 use std::f64::consts::PI;
 use std::path::Path;
@@ -196,11 +196,6 @@ fn a_pitching_blade_traces_the_dynamic_stall_loop() {
     // As the standalone loop (measured there 1.692 up, 1.358 down, ×1.17; here 1.651 up,
     // 1.467 down, ×1.136: no pitch rate in the element's inputs, and α a staircase).
     assert_dynamic_stall_loop(&cycle, |a| foil.polar().coefficients(a).cl);
-}
-
-#[test]
-fn the_gpu_refuses_the_unsteady_airfoil() {
-    assert_cpu_only("model.aero.unsteady_airfoil", &[DT]);
 }
 
 #[test]

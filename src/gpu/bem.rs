@@ -21,15 +21,15 @@ use crate::gpu::buffers::{
     read_back, staging_for, storage, uniform, workgroups,
 };
 use crate::gpu::constants::{
-    BEM_BINDING, BEM_PHI_BINDING, ELEMENT_OUT_BINDING, ELEMENTS_BINDING, INFLOW_BINDING,
-    INPUT_BINDING, IO_GROUP, KERNEL_WORKGROUP_SIZE, MODEL_GROUP, OUTPUT_BINDING,
+    AIRFOIL_BINDING, BEM_BINDING, BEM_PHI_BINDING, ELEMENT_OUT_BINDING, ELEMENTS_BINDING,
+    INFLOW_BINDING, INPUT_BINDING, IO_GROUP, KERNEL_WORKGROUP_SIZE, MODEL_GROUP, OUTPUT_BINDING,
     POLAR_BINS_BINDING, POLAR_ROWS_BINDING, POLARS_BINDING, TOWER_STATIONS_BINDING,
 };
 use crate::gpu::context::{GpuContext, GpuError};
 use crate::gpu::layout::{
     BEM_AXIAL_DRAG, BEM_DYNAMIC_INFLOW, BEM_HUB_LOSS, BEM_SKEWED_WAKE, BEM_SWIRL,
-    BEM_TANGENTIAL_DRAG, BEM_TIP_LOSS, BEM_TOWER_POTENTIAL, BEM_TOWER_SHADOW, BemInput, BemOutput,
-    BemParams, BladeElementGpu, ElementOutput, NO_POLAR, PolarGpu, PolarRow,
+    BEM_TANGENTIAL_DRAG, BEM_TIP_LOSS, BEM_TOWER_POTENTIAL, BEM_TOWER_SHADOW, BEM_UNSTEADY_AIRFOIL,
+    BemInput, BemOutput, BemParams, BladeElementGpu, ElementOutput, NO_POLAR, PolarGpu, PolarRow,
 };
 use crate::model::airfoil::Polar;
 use crate::model::bem::{BRENT_ITERATIONS, MIN_VELOCITY, Rotor};
@@ -251,26 +251,11 @@ pub struct RotorData {
     tower: wgpu::Buffer,
 }
 
-/// Why the GPU cannot run `rotor`'s aerodynamics, if it cannot: the options whose states
-/// are the CPU's only so far (running without them would be another model).
-pub fn gpu_refusal(rotor: &Rotor) -> Option<&'static str> {
-    if !rotor.unsteady_airfoils.is_empty() {
-        Some(
-            "model.aero.unsteady_airfoil = true runs on the CPU only (the GPU has no HGM states yet)",
-        )
-    } else {
-        None
-    }
-}
-
 impl RotorData {
     /// Uploads `rotor` in air of density `air_density`.
     pub fn new(ctx: &GpuContext, rotor: &Rotor, air_density: f64) -> Result<Self, BemError> {
         if rotor.num_blades == 0 || rotor.elements.is_empty() {
             return Err(BemError::InvalidRotor("no blades or no elements"));
-        }
-        if let Some(why) = gpu_refusal(rotor) {
-            return Err(BemError::InvalidRotor(why));
         }
         if rotor.elements.iter().any(|e| e.polar >= rotor.polars.len()) {
             return Err(BemError::InvalidRotor("an element names a missing polar"));
@@ -296,7 +281,8 @@ impl RotorData {
                 | flag(rotor.skewed_wake, BEM_SKEWED_WAKE)
                 | flag(tower.models.potential, BEM_TOWER_POTENTIAL)
                 | flag(tower.models.shadow, BEM_TOWER_SHADOW)
-                | flag(rotor.dynamic_inflow, BEM_DYNAMIC_INFLOW),
+                | flag(rotor.dynamic_inflow, BEM_DYNAMIC_INFLOW)
+                | flag(!rotor.unsteady_airfoils.is_empty(), BEM_UNSTEADY_AIRFOIL),
             hub_radius: rotor.hub_radius as f32,
             tip_radius: rotor.tip_radius as f32,
             precone: rotor.precone as f32,
@@ -391,12 +377,12 @@ impl BemKernel {
         let element_outputs = element_outputs.min(inputs.len());
         let workgroups = check_batch(ctx, inputs.len(), element_outputs * elements_per_rotor)?;
         let device = &ctx.device;
-        // The standalone kernel has no filter states: it gives the quasi-steady loads, as
-        // `bem::rotor_loads` without states does.
+        // The standalone kernel has no aerodynamic states: it gives the quasi-steady loads
+        // on the static polars, as `bem::rotor_loads` without states does.
         let params = BemParams {
             realisations: inputs.len() as u32,
             element_outputs: element_outputs as u32,
-            flags: self.rotor.params.flags & !BEM_DYNAMIC_INFLOW,
+            flags: self.rotor.params.flags & !(BEM_DYNAMIC_INFLOW | BEM_UNSTEADY_AIRFOIL),
             ..self.rotor.params
         };
         let params_buf = uniform(device, "bem params", &params);
@@ -410,8 +396,9 @@ impl BemKernel {
         );
         // Every element's inflow angle, which the cold-started kernel writes and never reads.
         let phi = output_buffer::<f32>(device, "bem phi", inputs.len() * elements_per_rotor);
-        // The filter states' binding, never read without BEM_DYNAMIC_INFLOW: one value.
+        // The aerodynamic states' bindings, never read without their flags: one value each.
         let inflow = output_buffer::<[f32; 4]>(device, "inflow", 1);
+        let airfoil = output_buffer::<[f32; 4]>(device, "airfoil", 1);
         let pipeline = &self.pipeline;
         let model = bind_group(
             ctx,
@@ -431,6 +418,7 @@ impl BemKernel {
                 entry(ELEMENT_OUT_BINDING, &element_out),
                 entry(BEM_PHI_BINDING, &phi),
                 entry(INFLOW_BINDING, &inflow),
+                entry(AIRFOIL_BINDING, &airfoil),
             ],
         );
         let groups = [(MODEL_GROUP, &model), (IO_GROUP, &io)];

@@ -19,7 +19,7 @@
 use crate::channels::{FIXED_CHANNELS, Fixed, TOWER_CHANNELS};
 use crate::gpu::layout::{
     BEM_AXIAL_DRAG, BEM_DYNAMIC_INFLOW, BEM_HUB_LOSS, BEM_SKEWED_WAKE, BEM_SWIRL,
-    BEM_TANGENTIAL_DRAG, BEM_TIP_LOSS, BEM_TOWER_POTENTIAL, BEM_TOWER_SHADOW,
+    BEM_TANGENTIAL_DRAG, BEM_TIP_LOSS, BEM_TOWER_POTENTIAL, BEM_TOWER_SHADOW, BEM_UNSTEADY_AIRFOIL,
     CONTROLLER_CONSTANT_POWER, CONTROLLER_CONSTANT_TORQUE, LINE_INVALID_GEOMETRY,
     LINE_NOT_CONVERGED, LINE_OK, NO_FIELD, NO_POLAR, SIM_CAUSE_FIELD_WINDOW, SIM_CAUSE_HEAVE,
     SIM_CAUSE_MOORING, SIM_CAUSE_NONE, SIM_CAUSE_NOT_FINITE, SIM_CAUSE_PITCH, SIM_CAUSE_ROLL,
@@ -29,7 +29,7 @@ use crate::gpu::layout::{
 use crate::model::bem::{
     AXIAL_INDUCTION_RANGE, PHI_EPSILON, TANGENTIAL_INDUCTION_RANGE, WARM_HALF_WIDTHS,
 };
-use crate::model::coupled::{ELEMENT_STATES, MECHANICAL_LEN, SYSTEM_DOFS};
+use crate::model::coupled::{AIRFOIL, ELEMENT_STATES, MECHANICAL_LEN, SYSTEM_DOFS};
 use crate::model::dynamic_inflow::{MAX_DISC_INDUCTION, MAX_TAU1, MIN_DISC_SPEED, OYE_COUPLING};
 use crate::model::skew::PITT_PETERS;
 use crate::model::tower_influence::{FAR_CLEARANCE, MAX_SHADOW_DEFICIT, NEAR_CLEARANCE};
@@ -102,6 +102,13 @@ pub const INFLOW_BINDING: u32 = 10;
 /// The dynamic-inflow filter's blocks per element in `inflow`: the state (W_red, W), the RK4
 /// stages' weighted sum and the last stage's derivative of it, the evaluation's W_qs.
 pub const INFLOW_BLOCKS: usize = 4;
+/// [`IO_GROUP`]: `airfoil`, the HGM unsteady airfoil's states and RK4 sums per element
+/// (`shaders/unsteady_airfoil.wgsl`; one unused value with the option off).
+pub const AIRFOIL_BINDING: u32 = 11;
+
+/// The HGM states' blocks per element in `airfoil`: the state (x₁..x₄), the RK4 stages'
+/// weighted sum and the last stage's derivative of it, the evaluation's section inputs (α, W).
+pub const AIRFOIL_BLOCKS: usize = 4;
 
 /// [`ENVIRONMENT_GROUP`]: `seas`, one `SeaGpu` per realisation.
 pub const SEAS_BINDING: u32 = 0;
@@ -246,6 +253,7 @@ pub fn table() -> Vec<Constant> {
         BEM_TOWER_POTENTIAL,
         BEM_TOWER_SHADOW,
         BEM_DYNAMIC_INFLOW,
+        BEM_UNSTEADY_AIRFOIL,
         SIM_RUNNING,
         SIM_DONE,
         SIM_DIVERGED,
@@ -295,6 +303,7 @@ pub fn table() -> Vec<Constant> {
         LINE_OUT_BINDING,
         BEM_PHI_BINDING,
         INFLOW_BINDING,
+        AIRFOIL_BINDING,
         SEAS_BINDING,
         WAVE_COMPONENTS_BINDING,
         WINDS_BINDING,
@@ -310,7 +319,9 @@ pub fn table() -> Vec<Constant> {
         MECHANICAL_LEN,
         SYSTEM_DOFS,
         ELEMENT_STATES,
+        AIRFOIL,
         INFLOW_BLOCKS,
+        AIRFOIL_BLOCKS,
         // BEM (src/model/bem.rs).
         PHI_EPSILON,
         WARM_HALF_WIDTHS,

@@ -343,7 +343,7 @@ pub struct BemParams {
     pub element_outputs: u32,
     /// [`BEM_TIP_LOSS`] | [`BEM_HUB_LOSS`] | [`BEM_SWIRL`] | [`BEM_AXIAL_DRAG`] |
     /// [`BEM_TANGENTIAL_DRAG`] | [`BEM_SKEWED_WAKE`] | [`BEM_TOWER_POTENTIAL`] |
-    /// [`BEM_TOWER_SHADOW`] | [`BEM_DYNAMIC_INFLOW`].
+    /// [`BEM_TOWER_SHADOW`] | [`BEM_DYNAMIC_INFLOW`] | [`BEM_UNSTEADY_AIRFOIL`].
     pub flags: u32,
     /// Padding.
     pub _pad0: u32,
@@ -389,6 +389,10 @@ pub const BEM_TOWER_SHADOW: u32 = 128;
 /// `shaders/dynamic_inflow.wgsl` (the ensemble kernel only: the standalone kernel gives the
 /// quasi-steady loads, as `bem::rotor_loads` without states).
 pub const BEM_DYNAMIC_INFLOW: u32 = 256;
+/// [`BemParams::flags`]: the HGM unsteady airfoil, C_l and C_d of the elements whose polar has
+/// unsteady data from the states of `shaders/unsteady_airfoil.wgsl` (the ensemble kernel only:
+/// the standalone kernel gives the static polar's, as `bem::rotor_loads` without states).
+pub const BEM_UNSTEADY_AIRFOIL: u32 = 512;
 
 /// One blade element, f32 ([`BladeElement`](crate::model::bem::BladeElement)).
 #[repr(C)]

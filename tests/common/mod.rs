@@ -142,3 +142,99 @@ pub fn dof_trajectory_errors(
         })
         .collect()
 }
+
+/// Realisations 0..`count` of `s` run by `runner`, every one kept and run to its end.
+pub fn run_kept(
+    runner: &impl fowt::ensemble::Runner,
+    s: &fowt::scenario::Scenario,
+    count: u64,
+) -> Vec<fowt::ensemble::Realisation> {
+    let indices: Vec<u64> = (0..count).collect();
+    let out = fowt::ensemble::run(runner, s, &indices, &indices).expect("run");
+    assert_eq!(out.len(), indices.len(), "realisations");
+    for r in &out {
+        assert_eq!(
+            r.status,
+            fowt::output::Status::Ok,
+            "realisation {}",
+            r.index
+        );
+    }
+    out
+}
+
+/// The largest difference of `channel` between the runs `a` and `b`, sample by sample, of
+/// the channel's range in `b` over each realisation.
+pub fn range_difference(
+    what: &str,
+    channel: &str,
+    a: &[fowt::ensemble::Realisation],
+    b: &[fowt::ensemble::Realisation],
+) -> check::Worst<(u64, usize)> {
+    let mut worst = check::Worst::new(format!(
+        "{what} {channel}, of its range (realisation, sample)"
+    ));
+    for (x, y) in check::zip("realisations", a, b) {
+        assert_eq!(x.index, y.index, "realisation order");
+        let (sx, sy) = (kept_series(x, channel), kept_series(y, channel));
+        let samples = format!("{channel} samples of realisation {}", y.index);
+        let range = check::largest(&samples, sy.iter().copied())
+            - check::smallest(&samples, sy.iter().copied());
+        for (k, (u, v)) in check::zip(&samples, sx, sy).enumerate() {
+            worst.compare(*u, *v, range.max(f64::MIN_POSITIVE), (y.index, k));
+        }
+    }
+    worst
+}
+
+/// Prepared realisation `p`'s state after one RK4 step on the CPU under the prepared
+/// controller's commands (the controller first acts at the second step, as in
+/// src/cpu/mod.rs `simulate`), and the rotor's loads at the step's start.
+pub fn cpu_first_step(
+    p: &fowt::ensemble::Prepared,
+) -> (fowt::model::coupled::State, fowt::model::bem::RotorLoads) {
+    use fowt::model::coupled::{self, Inputs, System, Workspace};
+    let sys = System::new(&p.scenario);
+    let mut ws = Workspace::new(&sys);
+    let inputs = Inputs {
+        sea: &p.sea,
+        wind: &p.wind,
+        generator_torque: p.controller.torque,
+        pitch: p.controller.pitch,
+        rotor_locked: false,
+    };
+    let dt = p.scenario.simulation.dt;
+    coupled::derivative(&sys, &inputs, 0.0, &p.state, &mut ws).expect("CPU derivative");
+    let loads = ws.rotor.clone();
+    let x1 = fowt::model::rk4::step(&p.state, 0.0, dt, |t, x| {
+        coupled::derivative(&sys, &inputs, t, x, &mut ws)
+    })
+    .expect("CPU step");
+    (x1, loads)
+}
+
+/// Channels the aerodynamic states' parity tests compare (tests/gpu_parity_inflow.rs,
+/// tests/gpu_parity_airfoil.rs): the rotor's loads the states change, the blade pitch they
+/// drive, the platform's response.
+pub const AERO_CHANNELS: [&str; 6] = [
+    "RtAeroFxh",
+    "RotTorq",
+    "RootMyb1",
+    "BldPitch1",
+    "RotSpeed",
+    "PtfmPitch",
+];
+
+/// The OC3 turbine trimmed at rated wind in turbulence (TI 0.14), still water, sampled every
+/// 0.1 s, with the scenario seed `seed` and the overrides `sets` (later ones win).
+pub fn rated_turbulence(seed: u64, sets: &[&str]) -> fowt::scenario::Scenario {
+    let mut all = vec![
+        "simulation.output_dt=0.1".to_string(),
+        format!("seed={seed}"),
+        "wind.ti=0.14".into(),
+        "waves.kind=still".into(),
+    ];
+    all.extend(sets.iter().map(|s| s.to_string()));
+    fowt::scenario::load(std::path::Path::new("scenarios/oc3_hywind.toml"), &all)
+        .expect("load case")
+}

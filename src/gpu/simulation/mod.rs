@@ -62,16 +62,16 @@ mod upload;
 
 pub use budget::{HARDWARE_STEPS_PER_DISPATCH, trips_per_evaluation};
 pub use decomposition::{Decomposition, LOADS_BYTES, REQUEST_BYTES};
-pub use memory::{dynamic_inflow_bytes, memory_per_realisation};
+pub use memory::{dynamic_inflow_bytes, memory_per_realisation, unsteady_airfoil_bytes};
 
 use crate::ensemble::{Prepared, Raw, Runner, RunnerError};
 use crate::gpu::buffers::{
     bind_group, compute_pipeline_with, encode_dispatches, entry, workgroups,
 };
 use crate::gpu::constants::{
-    BEM_PHI_BINDING, ENVIRONMENT_GROUP, INFLOW_BINDING, INFLOW_BLOCKS, IO_GROUP, LINE_OUT_BINDING,
-    MAX_CHANNELS, MAX_LINES, MODEL_GROUP, SERIES_BINDING, STATES_BINDING, STATS_BINDING,
-    TURNING_BINDING, TURNING_META_BINDING,
+    AIRFOIL_BINDING, AIRFOIL_BLOCKS, BEM_PHI_BINDING, ENVIRONMENT_GROUP, INFLOW_BINDING,
+    INFLOW_BLOCKS, IO_GROUP, LINE_OUT_BINDING, MAX_CHANNELS, MAX_LINES, MODEL_GROUP,
+    SERIES_BINDING, STATES_BINDING, STATS_BINDING, TURNING_BINDING, TURNING_META_BINDING,
 };
 use crate::gpu::context::{GpuContext, GpuError};
 use crate::gpu::layout::SimParams;
@@ -79,6 +79,7 @@ use crate::gpu::layout::{SIM_DIVERGED, SIM_DONE, SimState};
 use crate::gpu::morison::SeaData;
 use crate::gpu::wind::FieldStream;
 use crate::gpu::{kernels, simulation_source};
+use crate::model::bem::Rotor;
 use crate::model::coupled::System;
 use crate::model::wind::{Wind, WindSeries};
 use crate::scenario::Scenario;
@@ -261,19 +262,40 @@ impl Simulator {
     ///
     /// [`InflowState::to_array`]: crate::model::dynamic_inflow::InflowState::to_array
     pub fn final_inflow_states(&self, batch: &[Prepared]) -> Result<Vec<Vec<[f64; 4]>>, GpuError> {
+        self.final_element_states(batch, |r| r.dynamic_inflow, INFLOW_BLOCKS, |b| &b.inflow)
+    }
+
+    /// The HGM unsteady airfoil's states ([`HgmState::to_array`], blade-major; zero for the
+    /// elements without unsteady data) of each realisation of `batch` (one device batch, none
+    /// kept) at the end of its run, for the parity tests (tests/gpu_parity_airfoil.rs). Empty
+    /// without `model.aero.unsteady_airfoil`.
+    ///
+    /// [`HgmState::to_array`]: crate::model::unsteady_airfoil::HgmState::to_array
+    pub fn final_airfoil_states(&self, batch: &[Prepared]) -> Result<Vec<Vec<[f64; 4]>>, GpuError> {
+        let on = |r: &Rotor| !r.unsteady_airfoils.is_empty();
+        self.final_element_states(batch, on, AIRFOIL_BLOCKS, |b| &b.airfoil)
+    }
+
+    /// Block 0 (the state) of each element of a per-element state buffer of `blocks` vec4 per
+    /// element (`buffer` of the readback) after `batch`'s run; empty unless `on` the rotor.
+    fn final_element_states(
+        &self,
+        batch: &[Prepared],
+        on: impl Fn(&Rotor) -> bool,
+        blocks: usize,
+        buffer: impl Fn(&Readback) -> &Vec<[f32; 4]>,
+    ) -> Result<Vec<Vec<[f64; 4]>>, GpuError> {
         let Some(first) = batch.first() else {
             return Ok(Vec::new());
         };
         let rotor = &System::new(&first.scenario).rotor;
-        if !rotor.dynamic_inflow {
+        if !on(rotor) {
             return Ok(Vec::new());
         }
         let (_, readback) = self.run_device(batch, &vec![false; batch.len()])?;
         let elements = rotor.num_blades * rotor.elements.len();
-        let per = INFLOW_BLOCKS * elements;
-        Ok(readback
-            .inflow
-            .chunks(per)
+        Ok(buffer(&readback)
+            .chunks(blocks * elements)
             .map(|r| r[..elements].iter().map(|x| x.map(f64::from)).collect())
             .collect())
     }
@@ -330,6 +352,7 @@ impl Simulator {
             params.evaluations = params.evaluations.min(fields.evaluations_per_chunk());
         }
         let inflow = upload::inflow_start(batch, &sys);
+        let airfoil = upload::airfoil_start(batch, &sys);
         let upload = Batch {
             scenario,
             sys: &sys,
@@ -339,6 +362,7 @@ impl Simulator {
             winds: &winds,
             kept,
             inflow: &inflow,
+            airfoil: &airfoil,
         };
         let readback = self.dispatch(&upload, &mut fields, batch)?;
         Ok((params, readback))
@@ -396,6 +420,7 @@ impl Simulator {
                 entry(LINE_OUT_BINDING, &out.line_out),
                 entry(BEM_PHI_BINDING, &out.bem_phi),
                 entry(INFLOW_BINDING, &out.inflow),
+                entry(AIRFOIL_BINDING, &out.airfoil),
             ],
         );
         self.advance(

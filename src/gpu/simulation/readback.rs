@@ -30,6 +30,8 @@ pub(super) struct Readback {
     pub series: Vec<f32>,
     /// The dynamic-inflow filter's buffer (`upload::inflow_start`'s layout).
     pub inflow: Vec<[f32; 4]>,
+    /// The HGM states' buffer (`upload::airfoil_start`'s layout).
+    pub airfoil: Vec<[f32; 4]>,
 }
 
 impl Simulator {
@@ -37,13 +39,14 @@ impl Simulator {
     pub(super) fn read(&self, out: &Outputs) -> Result<Readback, GpuError> {
         let ctx = &self.ctx;
         let mut encoder = ctx.device.create_command_encoder(&Default::default());
-        let [states, stats, turning, meta, series, inflow] = [
+        let [states, stats, turning, meta, series, inflow, airfoil] = [
             &out.states,
             &out.stats,
             &out.turning,
             &out.meta,
             &out.series,
             &out.inflow,
+            &out.airfoil,
         ]
         .map(|b| staging_for(&ctx.device, &mut encoder, b));
         ctx.queue.submit([encoder.finish()]);
@@ -54,6 +57,7 @@ impl Simulator {
             meta: read_back(ctx, &meta)?,
             series: read_back(ctx, &series)?,
             inflow: read_back(ctx, &inflow)?,
+            airfoil: read_back(ctx, &airfoil)?,
         })
     }
 }

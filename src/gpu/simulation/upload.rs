@@ -11,10 +11,10 @@ use crate::gpu::buffers::{
 };
 use crate::gpu::catenary::gpu_lines;
 use crate::gpu::constants::{
-    CONTROLLER_BINDING, ENVIRONMENT_GROUP, FATIGUE_CHANNELS_BINDING, FIELD_SAMPLES_BINDING,
-    FIELDS_BINDING, HYDROSTATICS_BINDING, INFLOW_BLOCKS, LINES_BINDING, MODEL_GROUP,
-    MOORING_BINDING, MORISON_BINDING, SIM_BINDING, SPAR_SECTIONS_BINDING, STRIPS_BINDING,
-    WIND_SAMPLES_BINDING, WINDS_BINDING,
+    AIRFOIL_BLOCKS, CONTROLLER_BINDING, ENVIRONMENT_GROUP, FATIGUE_CHANNELS_BINDING,
+    FIELD_SAMPLES_BINDING, FIELDS_BINDING, HYDROSTATICS_BINDING, INFLOW_BLOCKS, LINES_BINDING,
+    MODEL_GROUP, MOORING_BINDING, MORISON_BINDING, SIM_BINDING, SPAR_SECTIONS_BINDING,
+    STRIPS_BINDING, WIND_SAMPLES_BINDING, WINDS_BINDING,
 };
 use crate::gpu::context::{GpuContext, GpuError};
 use crate::gpu::hydrostatics::spar_sections;
@@ -44,6 +44,8 @@ pub(super) struct Batch<'b> {
     pub kept: usize,
     /// [`inflow_start`].
     pub inflow: &'b [[f32; 4]],
+    /// [`airfoil_start`].
+    pub airfoil: &'b [[f32; 4]],
 }
 
 /// The environment group and the field buffers the host rewrites as the run goes on.
@@ -79,6 +81,7 @@ pub(super) struct Outputs {
     pub line_out: wgpu::Buffer,
     pub bem_phi: wgpu::Buffer,
     pub inflow: wgpu::Buffer,
+    pub airfoil: wgpu::Buffer,
 }
 
 impl MassGpu {
@@ -245,19 +248,48 @@ pub(super) fn initial_state(p: &Prepared, keep_slot: Option<usize>) -> SimState 
 }
 
 /// The dynamic-inflow filter's start on the device (`shaders/dynamic_inflow.wgsl`'s
-/// `inflow`, realisation-major): each realisation's `elements` filter states from its
-/// prepared state (the trim's settled ones, [`coupled::settle_aero`]), zero RK4 sums and
-/// W_qs; one unused value without dynamic inflow.
+/// `inflow`): each realisation's filter states from its prepared state (the trim's settled
+/// ones, [`coupled::settle_aero`]), zero RK4 sums and W_qs; one unused value without dynamic
+/// inflow.
 pub(super) fn inflow_start(batch: &[Prepared], sys: &System) -> Vec<[f32; 4]> {
+    aero_start(
+        batch,
+        sys,
+        sys.rotor.dynamic_inflow,
+        INFLOW_BLOCKS,
+        |x, k| coupled::inflow_state(x, k).to_array(),
+    )
+}
+
+/// The HGM unsteady airfoil's start on the device (`shaders/unsteady_airfoil.wgsl`'s
+/// `airfoil`): each realisation's HGM states from its prepared state (the trim's settled
+/// ones, [`coupled::settle_aero`]; zero for elements without unsteady data), zero RK4 sums and
+/// section inputs; one unused value without the unsteady airfoil.
+pub(super) fn airfoil_start(batch: &[Prepared], sys: &System) -> Vec<[f32; 4]> {
+    let on = !sys.rotor.unsteady_airfoils.is_empty();
+    aero_start(batch, sys, on, AIRFOIL_BLOCKS, |x, k| {
+        coupled::airfoil_state(x, k).to_array()
+    })
+}
+
+/// A per-element aerodynamic state buffer's start, realisation-major with `blocks` vec4 per
+/// element (block 0 the state `states(x, k)` of element k in prepared state x, the others
+/// zero); one unused value when the option is not `on`.
+fn aero_start(
+    batch: &[Prepared],
+    sys: &System,
+    on: bool,
+    blocks: usize,
+    states: impl Fn(&coupled::State, usize) -> [f64; 4],
+) -> Vec<[f32; 4]> {
     let elements = sys.rotor.num_blades * sys.rotor.elements.len();
-    if !sys.rotor.dynamic_inflow {
+    if !on {
         return vec![[0.0; 4]];
     }
-    let mut out = vec![[0.0; 4]; batch.len() * INFLOW_BLOCKS * elements];
+    let mut out = vec![[0.0; 4]; batch.len() * blocks * elements];
     for (r, p) in batch.iter().enumerate() {
         for k in 0..elements {
-            let state = coupled::inflow_state(&p.state, k).to_array();
-            out[r * INFLOW_BLOCKS * elements + k] = state.map(|v| v as f32);
+            out[r * blocks * elements + k] = states(&p.state, k).map(|v| v as f32);
         }
     }
     out
@@ -376,6 +408,7 @@ impl Simulator {
             ),
             bem_phi: output_buffer::<f32>(device, "bem phi", n * elements),
             inflow: readable_storage(device, "inflow", b.inflow),
+            airfoil: readable_storage(device, "airfoil", b.airfoil),
         })
     }
 }

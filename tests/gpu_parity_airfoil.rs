@@ -1,0 +1,156 @@
+//! Parity of the GPU ensemble simulation with the HGM unsteady airfoil (`[model.aero]
+//! unsteady_airfoil`: shaders/unsteady_airfoil.wgsl, its states in the kernel's RK4 stages)
+//! with the CPU reference (src/model/unsteady_airfoil.rs, f64), in both decompositions: the
+//! HGM states themselves after one step, then 20 s of two realisations of the OC3 turbine
+//! trimmed at rated wind (the states start settled, uploaded from the trim) in IEC class B
+//! turbulence, whose gusts move each element's α faster than the states follow (issue 16,
+//! "CPU–GPU parity on lavapipe for every new state and option").
+//!
+//! Fails under `CI=true` without an adapter (tests/common); `FOWT_PARITY_SEED` repeats a run.
+
+mod common;
+
+use common::check::{Worst, largest, zip};
+use common::{
+    AERO_CHANNELS, DECOMPOSITIONS, RuntimeDir, context, cpu_first_step, range_difference,
+    rated_turbulence, run_kept, seed,
+};
+use fowt::backend::{self, Backend, Choice};
+use fowt::cpu::CpuRunner;
+use fowt::ensemble::{Prepared, prepare_batch};
+use fowt::gpu::simulation::Simulator;
+use fowt::model::coupled;
+use fowt::scenario::Scenario;
+
+/// Realisations per run.
+const REALISATIONS: u64 = 2;
+
+/// [`rated_turbulence`] for 20 s at dt = 0.025 s (the option refuses dt > 0.0368 s:
+/// tests/unsteady_airfoil.rs), with `extra` overrides.
+fn load_case(seed: u64, extra: &[&str]) -> Scenario {
+    rated_turbulence(
+        seed,
+        &[&["simulation.duration=20", "simulation.dt=0.025"], extra].concat(),
+    )
+}
+
+/// The option under test.
+const UNSTEADY: &str = "model.aero.unsteady_airfoil=true";
+
+/// Bound on the GPU's difference from the CPU, of the channel's range over the realisation:
+/// the bound of tests/gpu_parity_step.rs's trajectories (f32 rounding carried through the
+/// coupled state), as tests/gpu_parity_inflow.rs.
+const PARITY: f64 = 1e-3;
+/// How far above the parity bound the unsteady airfoil's own effect must lie on at least
+/// one channel: a GPU that ignored the HGM states (static polars) would sit at the effect's
+/// distance from the CPU.
+const EFFECT_MARGIN: f64 = 10.0;
+
+/// The f32 BEM's error on an element's α, rad: φ's f32 solve to ~1e-5 rad
+/// (tests/gpu_parity_bem.rs), with a factor of 3.
+const ALPHA_ERROR: f64 = 3e-5;
+
+/// The HGM states themselves after one step from the trimmed start (settled at the trim's
+/// mean wind, so the step's change is the states' answer to the turbulence at t = 0): each
+/// element's four states on the GPU against the CPU's step, state by state. Bound for state
+/// j: 4 ulp (f32) of its largest |value| (the uploaded start's rounding) plus its target's
+/// sensitivity to α times ALPHA_ERROR (over one step a state moves at most the whole way to
+/// its target: RK4's factor for λ dt ≤ 1.7 at the tip is 0.73): A₂ ≤ 1 for x₁, x₂ (targets
+/// A_i α₃₄), the largest C_lα for x₃ (target C_lα (α_E − α₀)) and 1 for x₄ (f_st ∈ [0, 1]
+/// follows x₃ only, second order within a step: a loose bound).
+fn one_step_states(sim: &Simulator, seed: u64) {
+    let s = load_case(seed, &[UNSTEADY, "simulation.duration=0.025"]);
+    let indices: Vec<u64> = (0..REALISATIONS).collect();
+    let batch: Vec<Prepared> = prepare_batch(&s, &indices)
+        .into_iter()
+        .map(|p| p.expect("prepares"))
+        .collect();
+    let gpu = sim.final_airfoil_states(&batch).expect("GPU run");
+    let cpu: Vec<(coupled::State, coupled::State)> = batch
+        .iter()
+        .map(|p| (p.state, cpu_first_step(p).0))
+        .collect();
+    let lift_slope = largest(
+        "C_lα of the HGM airfoils",
+        s.rotor
+            .unsteady_airfoils
+            .iter()
+            .flatten()
+            .map(|f| f.lift_slope),
+    );
+    let sensitivity = [1.0, 1.0, lift_slope, 1.0];
+    let elements = 3 * 17;
+    let states = |x: &coupled::State, k: usize| coupled::airfoil_state(x, k).to_array();
+    for j in 0..4 {
+        let per = |x: &coupled::State, k: usize| states(x, k)[j];
+        let largest_change = largest(
+            "CPU HGM-state change over the step",
+            cpu.iter()
+                .flat_map(|(x0, x1)| (0..elements).map(move |k| (per(x1, k) - per(x0, k)).abs())),
+        );
+        let largest_value = largest(
+            "CPU |HGM state|",
+            cpu.iter()
+                .flat_map(|(_, x1)| (0..elements).map(move |k| per(x1, k).abs())),
+        );
+        let bound = sensitivity[j] * ALPHA_ERROR + 4.0 * f32::EPSILON as f64 * largest_value;
+        let mut worst = Worst::new(format!(
+            "one step HGM state x{} (realisation, element)",
+            j + 1
+        ));
+        for (r, (g, (_, x1))) in zip("realisations", &gpu, &cpu).enumerate() {
+            assert_eq!(g.len(), elements, "GPU HGM states of realisation {r}");
+            for (k, gk) in g.iter().enumerate() {
+                worst.compare(gk[j], per(x1, k), 1.0, (r, k));
+            }
+        }
+        println!("{worst}, bound {bound:.3e} (largest change {largest_change:.3e})");
+        worst.assert_within(bound);
+        assert!(
+            largest_change > 5.0 * bound,
+            "x{}: the step's change {largest_change:.3e} is not above the bound {bound:.3e}",
+            j + 1
+        );
+    }
+}
+
+#[test]
+fn unsteady_airfoil_trajectories_match_the_cpu() {
+    let _runtime = RuntimeDir::set("gpu_parity_airfoil");
+    let Some(ctx) = context() else { return };
+    let seed = seed();
+    println!("seed {seed} (FOWT_PARITY_SEED={seed} repeats this run)");
+    let unsteady = load_case(seed, &[UNSTEADY]);
+    // The GPU runs the option: the backend opens it.
+    let choice = Choice {
+        backend: Backend::Gpu,
+        ..Choice::default()
+    };
+    backend::open(&choice, &unsteady).expect("the GPU runs the unsteady airfoil");
+    let started = std::time::Instant::now();
+    let cpu = run_kept(&CpuRunner, &unsteady, REALISATIONS);
+    let steady = run_kept(&CpuRunner, &load_case(seed, &[]), REALISATIONS);
+    println!("CPU {:.1} s wall", started.elapsed().as_secs_f64());
+    for d in DECOMPOSITIONS {
+        println!("{d}");
+        let sim = Simulator::with_decomposition(&ctx, d);
+        one_step_states(&sim, seed);
+        let started = std::time::Instant::now();
+        let gpu = run_kept(&sim, &unsteady, REALISATIONS);
+        println!("GPU {:.1} s wall", started.elapsed().as_secs_f64());
+        let mut effect = Worst::new("the unsteady airfoil's largest effect (channel)");
+        for (c, channel) in AERO_CHANNELS.iter().enumerate() {
+            let parity = range_difference("GPU vs CPU", channel, &gpu, &cpu);
+            let own = range_difference("CPU unsteady vs static", channel, &cpu, &steady);
+            println!("{parity}\n{own}");
+            parity.assert_within(PARITY);
+            effect.add(own.error(), c);
+        }
+        println!("{effect}");
+        assert!(
+            effect.error() > EFFECT_MARGIN * PARITY,
+            "the unsteady airfoil's effect {} is not above the parity bound",
+            effect.error()
+        );
+    }
+}
