@@ -39,11 +39,15 @@ const UNSTEADY: &str = "model.aero.unsteady_airfoil=true";
 
 /// Bound on the GPU's difference from the CPU, of the channel's range over the realisation:
 /// the bound of tests/gpu_parity_step.rs's trajectories (f32 rounding carried through the
-/// coupled state), as tests/gpu_parity_inflow.rs.
+/// coupled state), as tests/gpu_parity_inflow.rs. Measured (seeds 7, 11, 12345): ≤ 2.2e-4
+/// (BldPitch1, the controller's gain on the speed error), ≤ 1.9e-4 (RotTorq), ≤ 7.3e-5 for
+/// the others, the same in both decompositions.
 const PARITY: f64 = 1e-3;
 /// How far above the parity bound the unsteady airfoil's own effect must lie on at least
 /// one channel: a GPU that ignored the HGM states (static polars) would sit at the effect's
-/// distance from the CPU.
+/// distance from the CPU. Measured: 0.18 to 0.38 of the range on the largest channel (from
+/// the first sample on: the states start settled at the trim's mean wind and lag the
+/// turbulent wind's α at t = 0).
 const EFFECT_MARGIN: f64 = 10.0;
 
 /// The f32 BEM's error on an element's α, rad: φ's f32 solve to ~1e-5 rad
@@ -57,7 +61,9 @@ const ALPHA_ERROR: f64 = 3e-5;
 /// sensitivity to α times ALPHA_ERROR (over one step a state moves at most the whole way to
 /// its target: RK4's factor for λ dt ≤ 1.7 at the tip is 0.73): A₂ ≤ 1 for x₁, x₂ (targets
 /// A_i α₃₄), the largest C_lα for x₃ (target C_lα (α_E − α₀)) and 1 for x₄ (f_st ∈ [0, 1]
-/// follows x₃ only, second order within a step: a loose bound).
+/// follows x₃ only, second order within a step: a loose bound). Measured (seeds 7, 11,
+/// 12345): x₁ ≤ 6.6e-7, x₂ ≤ 4.3e-6, x₃ ≤ 2.6e-5, x₄ ≤ 1.3e-6 (an element next to the tip),
+/// both decompositions; each state's change over the step 40× its bound or more (5× asserted).
 fn one_step_states(sim: &Simulator, seed: u64) {
     let s = load_case(seed, &[UNSTEADY, "simulation.duration=0.025"]);
     let indices: Vec<u64> = (0..REALISATIONS).collect();
