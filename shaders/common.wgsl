@@ -642,10 +642,11 @@ fn element_block(r: u32, k: u32, block: u32, blocks: u32, elements: u32) -> u32 
     return (r * blocks + block) * elements + k;
 }
 
-// An element's states at the RK4 stage that evaluates at x + h k_prev (h = c_s dt; 0 for the
-// first stage and a sample), from its stored state x and last stage derivative k_prev.
-fn at_stage(x: vec4<f32>, k_prev: vec4<f32>, h: f32) -> vec4<f32> {
-    return select(x + h * k_prev, x, h == 0.0);
+// x + h k of an element's stored state x: its states at the RK4 stage that evaluates at
+// x + h k_prev (h = c_s dt; 0, x itself, for the first stage and a sample), or at the step's
+// end, x + dt/6 Σ w_s k_s.
+fn advanced(x: vec4<f32>, h: f32, k: vec4<f32>) -> vec4<f32> {
+    return select(x + h * k, x, h == 0.0);
 }
 
 // An element's RK4 sum after stage `stage` (1..4, weight `weight`) of derivative `d`: the

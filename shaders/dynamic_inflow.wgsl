@@ -81,10 +81,17 @@ fn inflow_slot(r: u32, k: u32, block: u32, elements: u32) -> u32 {
     return element_block(r, k, block, INFLOW_BLOCKS, elements);
 }
 
-// Element k's states at the RK4 stage that evaluates at x + h k_prev (`at_stage`).
+// Element k's states at the RK4 stage that evaluates at x + h k_prev (`advanced`).
 fn inflow_stage_state(r: u32, k: u32, h: f32, elements: u32) -> InflowState {
     let x = inflow[inflow_slot(r, k, INFLOW_STATE, elements)];
-    return inflow_state(at_stage(x, inflow[inflow_slot(r, k, INFLOW_K_PREV, elements)], h));
+    return inflow_state(advanced(x, h, inflow[inflow_slot(r, k, INFLOW_K_PREV, elements)]));
+}
+
+// Element k's filter states at the end of the step, x + dt/6 Σ w_s k_s (written by
+// kernels/simulate.wgsl `aero_finish` once every new state is finite).
+fn inflow_end(r: u32, k: u32, dt: f32, elements: u32) -> vec4<f32> {
+    let x = inflow[inflow_slot(r, k, INFLOW_STATE, elements)];
+    return advanced(x, dt / 6.0, inflow[inflow_slot(r, k, INFLOW_K_SUM, elements)]);
 }
 
 // RK4 stage `stage` (1..4, weight `weight`, evaluated at x + h k_prev) of realisation r's
@@ -104,11 +111,4 @@ fn inflow_take_stage(r: u32, stage: u32, h: f32, weight: f32, sum: RotorSum) {
         let at = inflow_slot(r, k, INFLOW_K_SUM, n);
         inflow[at] = stage_sum(inflow[at], stage, weight, d);
     }
-}
-
-// Element k's filter states at the end of the step, x + dt/6 Σ w_s k_s (written by
-// kernels/simulate.wgsl `aero_finish` once every new state is finite).
-fn inflow_end(r: u32, k: u32, dt: f32, elements: u32) -> vec4<f32> {
-    return inflow[inflow_slot(r, k, INFLOW_STATE, elements)]
-        + dt / 6.0 * inflow[inflow_slot(r, k, INFLOW_K_SUM, elements)];
 }

@@ -143,10 +143,17 @@ fn airfoil_slot(r: u32, k: u32, block: u32, elements: u32) -> u32 {
     return element_block(r, k, block, AIRFOIL_BLOCKS, elements);
 }
 
-// Element k's states at the RK4 stage that evaluates at x + h k_prev (`at_stage`).
+// Element k's states at the RK4 stage that evaluates at x + h k_prev (`advanced`).
 fn airfoil_stage_state(r: u32, k: u32, h: f32, elements: u32) -> HgmState {
     let x = airfoil[airfoil_slot(r, k, AIRFOIL_STATE, elements)];
-    return hgm_state(at_stage(x, airfoil[airfoil_slot(r, k, AIRFOIL_K_PREV, elements)], h));
+    return hgm_state(advanced(x, h, airfoil[airfoil_slot(r, k, AIRFOIL_K_PREV, elements)]));
+}
+
+// Element k's HGM states at the end of the step, x + dt/6 Σ w_s k_s (written by
+// kernels/simulate.wgsl `aero_finish` once every new state is finite).
+fn airfoil_end(r: u32, k: u32, dt: f32, elements: u32) -> vec4<f32> {
+    let x = airfoil[airfoil_slot(r, k, AIRFOIL_STATE, elements)];
+    return advanced(x, dt / 6.0, airfoil[airfoil_slot(r, k, AIRFOIL_K_SUM, elements)]);
 }
 
 // RK4 stage `stage` (1..4, weight `weight`, evaluated at x + h k_prev) of realisation r's
@@ -168,11 +175,4 @@ fn airfoil_take_stage(r: u32, stage: u32, h: f32, weight: f32) {
         let at = airfoil_slot(r, k, AIRFOIL_K_SUM, n);
         airfoil[at] = stage_sum(airfoil[at], stage, weight, d);
     }
-}
-
-// Element k's HGM states at the end of the step, x + dt/6 Σ w_s k_s (written by
-// kernels/simulate.wgsl `aero_finish` once every new state is finite).
-fn airfoil_end(r: u32, k: u32, dt: f32, elements: u32) -> vec4<f32> {
-    return airfoil[airfoil_slot(r, k, AIRFOIL_STATE, elements)]
-        + dt / 6.0 * airfoil[airfoil_slot(r, k, AIRFOIL_K_SUM, elements)];
 }
