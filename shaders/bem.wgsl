@@ -28,6 +28,76 @@
 // the next solve (zero, outside the windmill region, starts cold).
 @group(IO_GROUP) @binding(BEM_PHI_BINDING) var<storage, read_write> bem_phi: array<f32>;
 
+// The aerodynamic states of every blade element: Øye's dynamic-inflow filter's
+// (dynamic_inflow.wgsl) under BEM_DYNAMIC_INFLOW and the HGM unsteady airfoil's
+// (unsteady_airfoil.wgsl) under BEM_UNSTEADY_AIRFOIL. Each option on has AERO_BLOCKS vec4
+// blocks per element (blade-major k), the filter's first, at `aero_slot`: the state, the RK4
+// stages' weighted derivative sum, the last stage's derivative, and the last evaluation's
+// input to the derivative (the filter's W_qs, the airfoil's α and W), which `rotor_sum`
+// writes. The kernel's stage machine (kernels/simulate.wgsl) integrates the states in the
+// mechanics' RK4 stages. Only touched with an option on (uniform flags): the rigid default
+// binds one unused value.
+@group(IO_GROUP) @binding(AERO_BINDING) var<storage, read_write> aero: array<vec4<f32>>;
+
+const AERO_STATE: u32 = 0u;
+const AERO_K_SUM: u32 = 1u;
+const AERO_K_PREV: u32 = 2u;
+const AERO_INPUT: u32 = 3u;
+
+// Whether the option of flag `flag` (BEM_DYNAMIC_INFLOW, BEM_UNSTEADY_AIRFOIL) is on.
+fn aero_on(flag: u32) -> bool {
+    return (bem.flags & flag) != 0u;
+}
+
+// Block `block` of option `flag`'s states of element k of realisation r among `elements` per
+// rotor: realisation-major in both decompositions, so that the host lays out the start
+// (src/gpu/simulation/upload.rs `aero_start`) without knowing the entry point.
+fn aero_slot(r: u32, k: u32, flag: u32, block: u32, elements: u32) -> u32 {
+    let blocks = AERO_BLOCKS * (u32(aero_on(BEM_DYNAMIC_INFLOW)) + u32(aero_on(BEM_UNSTEADY_AIRFOIL)));
+    let base = select(0u, AERO_BLOCKS, flag == BEM_UNSTEADY_AIRFOIL && aero_on(BEM_DYNAMIC_INFLOW));
+    return (r * blocks + base + block) * elements + k;
+}
+
+// x + h k of an element's stored state x: its states at the RK4 stage that evaluates at
+// x + h k_prev (h = c_s dt; 0, x itself, for the first stage and a sample), or at the step's
+// end, x + dt/6 Σ w_s k_s.
+fn advanced(x: vec4<f32>, h: f32, k: vec4<f32>) -> vec4<f32> {
+    return select(x + h * k, x, h == 0.0);
+}
+
+// Option `flag`'s states of element k at the RK4 stage that evaluates at x + h k_prev.
+fn aero_stage_state(r: u32, k: u32, flag: u32, h: f32, elements: u32) -> vec4<f32> {
+    let x = aero[aero_slot(r, k, flag, AERO_STATE, elements)];
+    return advanced(x, h, aero[aero_slot(r, k, flag, AERO_K_PREV, elements)]);
+}
+
+// Option `flag`'s states of element k at the end of the step, x + dt/6 Σ w_s k_s (written by
+// kernels/simulate.wgsl `aero_finish` once every new state is finite).
+fn aero_end(r: u32, k: u32, flag: u32, dt: f32, elements: u32) -> vec4<f32> {
+    let x = aero[aero_slot(r, k, flag, AERO_STATE, elements)];
+    return advanced(x, dt / 6.0, aero[aero_slot(r, k, flag, AERO_K_SUM, elements)]);
+}
+
+// RK4 stage `stage` (1..4, weight `weight`) of option `flag`'s states of element k: their
+// derivative `d` kept as k_prev and added to the stages' sum (the previous step's sum
+// dropped at the first stage).
+fn aero_take_stage(r: u32, k: u32, flag: u32, stage: u32, weight: f32, d: vec4<f32>, elements: u32) {
+    aero[aero_slot(r, k, flag, AERO_K_PREV, elements)] = d;
+    let at = aero_slot(r, k, flag, AERO_K_SUM, elements);
+    aero[at] = select(aero[at], vec4<f32>(0.0), stage == 1u) + weight * d;
+}
+
+// The index of x's first component that is not finite, or −1.
+fn first_not_finite(x: vec4<f32>) -> i32 {
+    for (var j = 0; j < 4; j++) {
+        // No isnan in WGSL (kernels/simulate.wgsl `check_state` says why).
+        if !(abs(x[j]) <= 3.4e38) {
+            return j;
+        }
+    }
+    return -1;
+}
+
 // Unit vectors of one blade in the platform body frame (src/model/bem.rs `BladeAxes`).
 struct BladeAxes {
     span: vec3<f32>,
@@ -692,9 +762,9 @@ fn rotor_sum_add(a: RotorSum, b: RotorSum) -> RotorSum {
 // inflow angle goes to `bem_phi` (at `scratch_slot`, which the entry point lays out); with
 // `warm`, the solve starts from the one there (`RotorLoads`' warm start on the CPU). Under
 // BEM_DYNAMIC_INFLOW the loads use the filter's states at the RK4 stage that evaluates at
-// x + h k_prev (dynamic_inflow.wgsl) and each element's W_qs goes to `inflow`; under
+// x + h k_prev (dynamic_inflow.wgsl) and each element's W_qs goes to `aero`; under
 // BEM_UNSTEADY_AIRFOIL they use the HGM states at that stage and each element's α and W go
-// to `airfoil` (unsteady_airfoil.wgsl).
+// to `aero` (unsteady_airfoil.wgsl).
 fn rotor_sum(input: BemInput, r: u32, warm: bool, first: u32, stride: u32, h: f32) -> RotorSum {
     let frame = rotor_frame(input);
     let n = bem.blades * bem.elements;
@@ -712,16 +782,16 @@ fn rotor_sum(input: BemInput, r: u32, warm: bool, first: u32, stride: u32, h: f3
         }
         var foil: HgmState;
         if unsteady {
-            foil = airfoil_stage_state(r, k, h, n);
+            foil = hgm_state(aero_stage_state(r, k, BEM_UNSTEADY_AIRFOIL, h, n));
         }
         let solve = element_load(input, frame, axes, i, bem_phi[slot], warm, filtered, foil);
         let sol = solve.out;
         bem_phi[slot] = sol.phi;
         if unsteady {
-            airfoil[airfoil_slot(r, k, AIRFOIL_SECTION, n)] = vec4<f32>(sol.alpha, sol.relative_speed, 0.0, 0.0);
+            aero[aero_slot(r, k, BEM_UNSTEADY_AIRFOIL, AERO_INPUT, n)] = vec4<f32>(sol.alpha, sol.relative_speed, 0.0, 0.0);
         }
         if dynamic {
-            inflow[inflow_slot(r, k, INFLOW_QUASI_STEADY, n)] = vec4<f32>(solve.quasi_steady_induced, 0.0, 0.0);
+            aero[aero_slot(r, k, BEM_DYNAMIC_INFLOW, AERO_INPUT, n)] = vec4<f32>(solve.quasi_steady_induced, 0.0, 0.0);
             sum.disc_axial_induction += solve.quasi_steady_a;
             sum.disc_normal_speed += solve.normal_speed;
         }

@@ -632,36 +632,3 @@ struct WindQuery {
     realisation: u32,
     t: f32,
 }
-
-// The per-element aerodynamic state buffers (dynamic_inflow.wgsl `inflow`,
-// unsteady_airfoil.wgsl `airfoil`): block `block` of `blocks` of element k of realisation r
-// among `elements` per rotor, realisation-major in both decompositions, so that the host
-// lays out the start (src/gpu/simulation/upload.rs `aero_start`) without knowing the entry
-// point.
-fn element_block(r: u32, k: u32, block: u32, blocks: u32, elements: u32) -> u32 {
-    return (r * blocks + block) * elements + k;
-}
-
-// x + h k of an element's stored state x: its states at the RK4 stage that evaluates at
-// x + h k_prev (h = c_s dt; 0, x itself, for the first stage and a sample), or at the step's
-// end, x + dt/6 Σ w_s k_s.
-fn advanced(x: vec4<f32>, h: f32, k: vec4<f32>) -> vec4<f32> {
-    return select(x + h * k, x, h == 0.0);
-}
-
-// An element's RK4 sum after stage `stage` (1..4, weight `weight`) of derivative `d`: the
-// stored sum `sum` is the previous step's before the first stage.
-fn stage_sum(sum: vec4<f32>, stage: u32, weight: f32, d: vec4<f32>) -> vec4<f32> {
-    return select(sum, vec4<f32>(0.0), stage == 1u) + weight * d;
-}
-
-// The index of x's first component that is not finite, or −1.
-fn first_not_finite(x: vec4<f32>) -> i32 {
-    for (var j = 0; j < 4; j++) {
-        // No isnan in WGSL (check_state says why).
-        if !(abs(x[j]) <= 3.4e38) {
-            return j;
-        }
-    }
-    return -1;
-}

@@ -1,22 +1,10 @@
 // Dynamic inflow, f32: the port of src/model/dynamic_inflow.rs (Øye's filter of the
 // quasi-steady induced velocities, AeroDyn `DBEMT_Mod = 2` in the continuous form of
 // `DBEMT_Mod = 3`; the equations and sources are in its module docs), with the same names,
-// and the filter's states on the device: `inflow` holds, per realisation and blade element
-// (blade-major k), INFLOW_BLOCKS vec4 blocks at `inflow_slot`: the state (W_red.xy, W.xy, as
-// `InflowState::to_array`), the RK4 stages' weighted derivative sum, the last stage's
-// derivative, and the last evaluation's W_qs (xy). The BEM (bem.wgsl `rotor_sum`) reads the
-// stage's state and writes W_qs under BEM_DYNAMIC_INFLOW; the kernel's stage machine
-// (kernels/simulate.wgsl) integrates the states in the mechanics' RK4 stages. Only touched
-// with the option on (a uniform flag): the rigid default binds one unused value. The
-// constants (OYE_COUPLING, MAX_DISC_INDUCTION, MIN_DISC_SPEED, MAX_TAU1, INFLOW_BLOCKS) come
-// from src/gpu/constants.rs; common.wgsl is prepended by src/gpu/mod.rs.
-
-@group(IO_GROUP) @binding(INFLOW_BINDING) var<storage, read_write> inflow: array<vec4<f32>>;
-
-const INFLOW_STATE: u32 = 0u;
-const INFLOW_K_SUM: u32 = 1u;
-const INFLOW_K_PREV: u32 = 2u;
-const INFLOW_QUASI_STEADY: u32 = 3u;
+// and the filter's states on the device in bem.wgsl's `aero` (the state W_red.xy, W.xy, as
+// `InflowState::to_array`; the input W_qs.xy), under BEM_DYNAMIC_INFLOW. The constants
+// (OYE_COUPLING, MAX_DISC_INDUCTION, MIN_DISC_SPEED, MAX_TAU1) come from src/gpu/constants.rs;
+// common.wgsl is prepended by src/gpu/mod.rs.
 
 // τ₁ = 1.1 R / ((1 − 1.3 ā) Ū₀), s, with ā ≤ 0.5, Ū₀ ≥ 0.1 m/s and τ₁ ≤ 100 s.
 fn tau1(tip_radius: f32, disc_axial_induction: f32, disc_normal_speed: f32) -> f32 {
@@ -76,22 +64,9 @@ fn inflow_inductions(s: InflowState, vx: f32, vy: f32, min_velocity: f32) -> vec
     return out;
 }
 
-// Block `block` of element k of realisation r among `elements` per rotor (`element_block`).
-fn inflow_slot(r: u32, k: u32, block: u32, elements: u32) -> u32 {
-    return element_block(r, k, block, INFLOW_BLOCKS, elements);
-}
-
-// Element k's states at the RK4 stage that evaluates at x + h k_prev (`advanced`).
+// Element k's states at the RK4 stage that evaluates at x + h k_prev (`aero_stage_state`).
 fn inflow_stage_state(r: u32, k: u32, h: f32, elements: u32) -> InflowState {
-    let x = inflow[inflow_slot(r, k, INFLOW_STATE, elements)];
-    return inflow_state(advanced(x, h, inflow[inflow_slot(r, k, INFLOW_K_PREV, elements)]));
-}
-
-// Element k's filter states at the end of the step, x + dt/6 Σ w_s k_s (written by
-// kernels/simulate.wgsl `aero_finish` once every new state is finite).
-fn inflow_end(r: u32, k: u32, dt: f32, elements: u32) -> vec4<f32> {
-    let x = inflow[inflow_slot(r, k, INFLOW_STATE, elements)];
-    return advanced(x, dt / 6.0, inflow[inflow_slot(r, k, INFLOW_K_SUM, elements)]);
+    return inflow_state(aero_stage_state(r, k, BEM_DYNAMIC_INFLOW, h, elements));
 }
 
 // RK4 stage `stage` (1..4, weight `weight`, evaluated at x + h k_prev) of realisation r's
@@ -105,10 +80,8 @@ fn inflow_take_stage(r: u32, stage: u32, h: f32, weight: f32, sum: RotorSum) {
     for (var k = 0u; k < n; k++) {
         let tau = time_constants(t1, elements[k % bem.elements].r / bem.tip_radius);
         let x = inflow_stage_state(r, k, h, n);
-        let qs = inflow[inflow_slot(r, k, INFLOW_QUASI_STEADY, n)].xy;
+        let qs = aero[aero_slot(r, k, BEM_DYNAMIC_INFLOW, AERO_INPUT, n)].xy;
         let d = inflow_array(inflow_derivative(x, qs, tau));
-        inflow[inflow_slot(r, k, INFLOW_K_PREV, n)] = d;
-        let at = inflow_slot(r, k, INFLOW_K_SUM, n);
-        inflow[at] = stage_sum(inflow[at], stage, weight, d);
+        aero_take_stage(r, k, BEM_DYNAMIC_INFLOW, stage, weight, d, n);
     }
 }

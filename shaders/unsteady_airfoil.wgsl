@@ -3,24 +3,11 @@
 // docs), with the same names. A polar's HGM data are in its head (`PolarGpu`: α₀, C_lα,
 // C_d(α₀), the Wagner constants and time constants, and `separated`, the entry of `polars`
 // that holds its fully separated polar C_l,fs), which src/gpu/bem.rs `polar_tables` prepares
-// from the CPU's `HgmAirfoil`. The states on the device, as the dynamic-inflow filter's
-// (dynamic_inflow.wgsl): `airfoil` holds, per realisation and blade element (blade-major k),
-// AIRFOIL_BLOCKS vec4 blocks at `airfoil_slot`: the state (x₁..x₄, `HgmState::to_array`),
-// the RK4 stages' weighted derivative sum, the last stage's derivative, and the last
-// evaluation's section inputs (α, W). The BEM (bem.wgsl `rotor_sum`) reads the stage's state
-// and writes the section inputs under BEM_UNSTEADY_AIRFOIL; the kernel's stage machine
-// (kernels/simulate.wgsl) integrates the states in the mechanics' RK4 stages. Only touched
-// with the option on (a uniform flag): the rigid default binds one unused value. Elements
-// whose polar has no unsteady data keep the static polar and their (zero) states, as on the
-// CPU. The constants (TU_RANGE, MIN_SPEED, MAX_TU_OMEGA, AIRFOIL_BLOCKS, AIRFOIL) come from
-// src/gpu/constants.rs; common.wgsl and airfoil.wgsl are prepended by src/gpu/mod.rs.
-
-@group(IO_GROUP) @binding(AIRFOIL_BINDING) var<storage, read_write> airfoil: array<vec4<f32>>;
-
-const AIRFOIL_STATE: u32 = 0u;
-const AIRFOIL_K_SUM: u32 = 1u;
-const AIRFOIL_K_PREV: u32 = 2u;
-const AIRFOIL_SECTION: u32 = 3u;
+// from the CPU's `HgmAirfoil`. The states on the device are in bem.wgsl's `aero` (the state
+// x₁..x₄, `HgmState::to_array`; the input α, W), under BEM_UNSTEADY_AIRFOIL; elements whose
+// polar has no unsteady data keep the static polar and their (zero) states, as on the CPU.
+// The constants (TU_RANGE, MIN_SPEED, MAX_TU_OMEGA) come from src/gpu/constants.rs;
+// common.wgsl and airfoil.wgsl are prepended by src/gpu/mod.rs.
 
 // Inputs of one blade section at one instant (`SectionInputs`).
 struct SectionInputs {
@@ -138,24 +125,6 @@ fn has_unsteady_data(p: u32) -> bool {
     return polars[p].separated != NO_POLAR;
 }
 
-// Block `block` of element k of realisation r among `elements` per rotor (`element_block`).
-fn airfoil_slot(r: u32, k: u32, block: u32, elements: u32) -> u32 {
-    return element_block(r, k, block, AIRFOIL_BLOCKS, elements);
-}
-
-// Element k's states at the RK4 stage that evaluates at x + h k_prev (`advanced`).
-fn airfoil_stage_state(r: u32, k: u32, h: f32, elements: u32) -> HgmState {
-    let x = airfoil[airfoil_slot(r, k, AIRFOIL_STATE, elements)];
-    return hgm_state(advanced(x, h, airfoil[airfoil_slot(r, k, AIRFOIL_K_PREV, elements)]));
-}
-
-// Element k's HGM states at the end of the step, x + dt/6 Σ w_s k_s (written by
-// kernels/simulate.wgsl `aero_finish` once every new state is finite).
-fn airfoil_end(r: u32, k: u32, dt: f32, elements: u32) -> vec4<f32> {
-    let x = airfoil[airfoil_slot(r, k, AIRFOIL_STATE, elements)];
-    return advanced(x, dt / 6.0, airfoil[airfoil_slot(r, k, AIRFOIL_K_SUM, elements)]);
-}
-
 // RK4 stage `stage` (1..4, weight `weight`, evaluated at x + h k_prev) of realisation r's
 // HGM states, after the rotor's evaluation: each element's derivative at the α and W its
 // lane wrote (src/model/coupled.rs `airfoil_derivative`), kept as k_prev and added to the
@@ -167,12 +136,10 @@ fn airfoil_take_stage(r: u32, stage: u32, h: f32, weight: f32) {
         if !has_unsteady_data(element.polar) {
             continue;
         }
-        let section = airfoil[airfoil_slot(r, k, AIRFOIL_SECTION, n)];
+        let section = aero[aero_slot(r, k, BEM_UNSTEADY_AIRFOIL, AERO_INPUT, n)];
         let inputs = rigid_section(section.x, section.y, element.chord);
-        let x = airfoil_stage_state(r, k, h, n);
+        let x = hgm_state(aero_stage_state(r, k, BEM_UNSTEADY_AIRFOIL, h, n));
         let d = hgm_array(hgm_derivative(element.polar, x, inputs));
-        airfoil[airfoil_slot(r, k, AIRFOIL_K_PREV, n)] = d;
-        let at = airfoil_slot(r, k, AIRFOIL_K_SUM, n);
-        airfoil[at] = stage_sum(airfoil[at], stage, weight, d);
+        aero_take_stage(r, k, BEM_UNSTEADY_AIRFOIL, stage, weight, d, n);
     }
 }

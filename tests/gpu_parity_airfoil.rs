@@ -64,8 +64,13 @@ const ALPHA_ERROR: f64 = 3e-5;
 /// follows x₃ only, second order within a step: a loose bound). Measured (seeds 7, 11,
 /// 12345): x₁ ≤ 6.6e-7, x₂ ≤ 4.3e-6, x₃ ≤ 2.6e-5, x₄ ≤ 1.3e-6 (an element next to the tip),
 /// both decompositions; each state's change over the step 40× its bound or more (5× asserted).
-fn one_step_states(sim: &Simulator, seed: u64) {
-    let s = load_case(seed, &[UNSTEADY, "simulation.duration=0.025"]);
+/// With `also` (dynamic inflow) on too, the HGM states' blocks follow the filter's on the
+/// device (src/gpu/simulation/upload.rs `aero_options`).
+fn one_step_states(sim: &Simulator, seed: u64, also: &[&str]) {
+    let s = load_case(
+        seed,
+        &[&[UNSTEADY, "simulation.duration=0.025"], also].concat(),
+    );
     let indices: Vec<u64> = (0..REALISATIONS).collect();
     let batch: Vec<Prepared> = prepare_batch(&s, &indices)
         .into_iter()
@@ -140,7 +145,8 @@ fn unsteady_airfoil_trajectories_match_the_cpu() {
     for d in DECOMPOSITIONS {
         println!("{d}");
         let sim = Simulator::with_decomposition(&ctx, d);
-        one_step_states(&sim, seed);
+        one_step_states(&sim, seed, &[]);
+        one_step_states(&sim, seed, &["model.aero.dynamic_inflow=true"]);
         let started = std::time::Instant::now();
         let gpu = run_kept(&sim, &unsteady, REALISATIONS);
         println!("GPU {:.1} s wall", started.elapsed().as_secs_f64());

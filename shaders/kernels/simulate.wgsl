@@ -372,34 +372,29 @@ fn request_loads(r: u32, req: Request, first: u32, stride: u32) -> Loads {
     );
 }
 
-// The end of a step for realisation r's aerodynamic states (the dynamic-inflow filter's when
-// `dynamic`, the HGM states when `unsteady`), written when every new state is finite; else
-// the index of the first one that is not in the CPU's state vector (src/model/coupled.rs
-// `INFLOW`, `AIRFOIL`, as src/model/divergence.rs `absurd` reports it), and nothing written.
-fn aero_finish(r: u32, dt: f32, dynamic: bool, unsteady: bool) -> i32 {
+// The end of a step for realisation r's aerodynamic states (bem.wgsl `aero`: the
+// dynamic-inflow filter's, the HGM states, those of the options on), written when every new
+// state is finite; else the index of the first one that is not in the CPU's state vector
+// (src/model/coupled.rs `INFLOW`, `AIRFOIL`, as src/model/divergence.rs `absurd` reports
+// it), and nothing written.
+fn aero_finish(r: u32, dt: f32) -> i32 {
     let n = bem.blades * bem.elements;
     // The filter's elements (i < n), then the airfoil's: the state vector's order.
     for (var i = 0u; i < 2u * n; i++) {
-        let k = i % n;
-        var bad = -1;
-        var first = MECHANICAL_LEN;
-        if i < n && dynamic {
-            bad = first_not_finite(inflow_end(r, k, dt, n));
+        let flag = select(BEM_DYNAMIC_INFLOW, BEM_UNSTEADY_AIRFOIL, i >= n);
+        if !aero_on(flag) {
+            continue;
         }
-        if i >= n && unsteady {
-            bad = first_not_finite(airfoil_end(r, k, dt, n));
-            first = AIRFOIL;
-        }
+        let bad = first_not_finite(aero_end(r, i % n, flag, dt, n));
         if bad >= 0 {
-            return i32(first + ELEMENT_STATES * k) + bad;
+            let first = select(MECHANICAL_LEN, AIRFOIL, i >= n);
+            return i32(first + ELEMENT_STATES * (i % n)) + bad;
         }
     }
-    for (var k = 0u; k < n; k++) {
-        if dynamic {
-            inflow[inflow_slot(r, k, INFLOW_STATE, n)] = inflow_end(r, k, dt, n);
-        }
-        if unsteady {
-            airfoil[airfoil_slot(r, k, AIRFOIL_STATE, n)] = airfoil_end(r, k, dt, n);
+    for (var i = 0u; i < 2u * n; i++) {
+        let flag = select(BEM_DYNAMIC_INFLOW, BEM_UNSTEADY_AIRFOIL, i >= n);
+        if aero_on(flag) {
+            aero[aero_slot(r, i % n, flag, AERO_STATE, n)] = aero_end(r, i % n, flag, dt, n);
         }
     }
     return -1;
@@ -407,7 +402,8 @@ fn aero_finish(r: u32, dt: f32, dynamic: bool, unsteady: bool) -> i32 {
 
 // Realisation r's request `req` completed with the total of its `loads`: the RK4 stage taken
 // (the fourth ends the step), the dynamic-inflow filter's and the HGM states' in the same
-// stage (dynamic_inflow.wgsl, unsteady_airfoil.wgsl), and the sample recorded if it is one's evaluation too.
+// stage (dynamic_inflow.wgsl, unsteady_airfoil.wgsl), and the sample recorded if it is one's
+// evaluation too.
 fn complete_request(r: u32, s: ptr<function, SimState>, req: Request, loads: Loads) {
     let time = time_at(req.half_steps);
     let ev = derivative(r, time, seconds(req.half_steps), req.x, req.cmd, loads);
@@ -427,8 +423,8 @@ fn complete_request(r: u32, s: ptr<function, SimState>, req: Request, loads: Loa
     }
     (*s).k_prev = ev.dx;
     (*s).k_sum = state_axpy((*s).k_sum, stage_weight(stage), ev.dx);
-    let dynamic = (bem.flags & BEM_DYNAMIC_INFLOW) != 0u;
-    let unsteady = (bem.flags & BEM_UNSTEADY_AIRFOIL) != 0u;
+    let dynamic = aero_on(BEM_DYNAMIC_INFLOW);
+    let unsteady = aero_on(BEM_UNSTEADY_AIRFOIL);
     if dynamic {
         inflow_take_stage(r, stage, req.h, stage_weight(stage), loads.rotor);
     }
@@ -444,7 +440,7 @@ fn complete_request(r: u32, s: ptr<function, SimState>, req: Request, loads: Loa
     next.azimuth -= TWO_PI * floor(next.azimuth / TWO_PI);
     check_state(s, next);
     if (*s).status == SIM_RUNNING && (dynamic || unsteady) {
-        let bad = aero_finish(r, sim.dt, dynamic, unsteady);
+        let bad = aero_finish(r, sim.dt);
         if bad >= 0 {
             fail(s, SIM_CAUSE_NOT_FINITE, f32(bad), (*s).step + 1u);
         }

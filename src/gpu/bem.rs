@@ -21,8 +21,8 @@ use crate::gpu::buffers::{
     read_back, staging_for, storage, uniform, workgroups,
 };
 use crate::gpu::constants::{
-    AIRFOIL_BINDING, BEM_BINDING, BEM_PHI_BINDING, ELEMENT_OUT_BINDING, ELEMENTS_BINDING,
-    INFLOW_BINDING, INPUT_BINDING, IO_GROUP, KERNEL_WORKGROUP_SIZE, MODEL_GROUP, OUTPUT_BINDING,
+    AERO_BINDING, BEM_BINDING, BEM_PHI_BINDING, ELEMENT_OUT_BINDING, ELEMENTS_BINDING,
+    INPUT_BINDING, IO_GROUP, KERNEL_WORKGROUP_SIZE, MODEL_GROUP, OUTPUT_BINDING,
     POLAR_BINS_BINDING, POLAR_ROWS_BINDING, POLARS_BINDING, TOWER_STATIONS_BINDING,
 };
 use crate::gpu::context::{GpuContext, GpuError};
@@ -396,9 +396,8 @@ impl BemKernel {
         );
         // Every element's inflow angle, which the cold-started kernel writes and never reads.
         let phi = output_buffer::<f32>(device, "bem phi", inputs.len() * elements_per_rotor);
-        // The aerodynamic states' bindings, never read without their flags: one value each.
-        let inflow = output_buffer::<[f32; 4]>(device, "inflow", 1);
-        let airfoil = output_buffer::<[f32; 4]>(device, "airfoil", 1);
+        // The aerodynamic states' binding, never read without their flags: one value.
+        let aero = output_buffer::<[f32; 4]>(device, "aero", 1);
         let pipeline = &self.pipeline;
         let model = bind_group(
             ctx,
@@ -417,8 +416,7 @@ impl BemKernel {
                 entry(OUTPUT_BINDING, &rotor_out),
                 entry(ELEMENT_OUT_BINDING, &element_out),
                 entry(BEM_PHI_BINDING, &phi),
-                entry(INFLOW_BINDING, &inflow),
-                entry(AIRFOIL_BINDING, &airfoil),
+                entry(AERO_BINDING, &aero),
             ],
         );
         let groups = [(MODEL_GROUP, &model), (IO_GROUP, &io)];

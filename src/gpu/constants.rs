@@ -95,20 +95,15 @@ pub const SERIES_BINDING: u32 = 4;
 pub const LINE_OUT_BINDING: u32 = 8;
 /// [`IO_GROUP`]: `bem_phi`, every element's inflow angle (the BEM's warm start).
 pub const BEM_PHI_BINDING: u32 = 9;
-/// [`IO_GROUP`]: `inflow`, the dynamic-inflow filter's states and RK4 sums per element
-/// (`shaders/dynamic_inflow.wgsl`; one unused value with the option off).
-pub const INFLOW_BINDING: u32 = 10;
+/// [`IO_GROUP`]: `aero`, the aerodynamic states (the dynamic-inflow filter's, the HGM unsteady
+/// airfoil's) and their RK4 sums per element (`shaders/bem.wgsl`; one unused value with both
+/// options off).
+pub const AERO_BINDING: u32 = 10;
 
-/// The dynamic-inflow filter's blocks per element in `inflow`: the state (W_red, W), the RK4
-/// stages' weighted sum and the last stage's derivative of it, the evaluation's W_qs.
-pub const INFLOW_BLOCKS: usize = 4;
-/// [`IO_GROUP`]: `airfoil`, the HGM unsteady airfoil's states and RK4 sums per element
-/// (`shaders/unsteady_airfoil.wgsl`; one unused value with the option off).
-pub const AIRFOIL_BINDING: u32 = 11;
-
-/// The HGM states' blocks per element in `airfoil`: the state (x₁..x₄), the RK4 stages'
-/// weighted sum and the last stage's derivative of it, the evaluation's section inputs (α, W).
-pub const AIRFOIL_BLOCKS: usize = 4;
+/// The blocks per element in `aero` of each aerodynamic option on: the state (the filter's
+/// W_red, W; the airfoil's x₁..x₄), the RK4 stages' weighted sum and the last stage's
+/// derivative of it, the evaluation's input to the derivative (W_qs; α and W).
+pub const AERO_BLOCKS: usize = 4;
 
 /// [`ENVIRONMENT_GROUP`]: `seas`, one `SeaGpu` per realisation.
 pub const SEAS_BINDING: u32 = 0;
@@ -302,8 +297,7 @@ pub fn table() -> Vec<Constant> {
         SERIES_BINDING,
         LINE_OUT_BINDING,
         BEM_PHI_BINDING,
-        INFLOW_BINDING,
-        AIRFOIL_BINDING,
+        AERO_BINDING,
         SEAS_BINDING,
         WAVE_COMPONENTS_BINDING,
         WINDS_BINDING,
@@ -320,8 +314,7 @@ pub fn table() -> Vec<Constant> {
         SYSTEM_DOFS,
         ELEMENT_STATES,
         AIRFOIL,
-        INFLOW_BLOCKS,
-        AIRFOIL_BLOCKS,
+        AERO_BLOCKS,
         // BEM (src/model/bem.rs).
         PHI_EPSILON,
         WARM_HALF_WIDTHS,

@@ -1,7 +1,7 @@
 //! Device memory per realisation: what one realisation occupies on the device (its series,
 //! kept for a few realisations only, not counted), a full field's two chunk slots included.
 
-use crate::gpu::constants::{AIRFOIL_BLOCKS, INFLOW_BLOCKS};
+use crate::gpu::constants::AERO_BLOCKS;
 use crate::gpu::layout::{
     ChannelStats, FieldGpu, LineOutput, SeaGpu, SimState, TurningMeta, WaveComponentGpu, WindGpu,
 };
@@ -33,18 +33,11 @@ pub fn memory_per_realisation(
         + size_of::<FieldGpu>()
 }
 
-/// Device bytes one realisation adds with `model.aero.dynamic_inflow` on
-/// (`shaders/dynamic_inflow.wgsl`'s `inflow`): [`INFLOW_BLOCKS`] vec4 per blade element (the
-/// filter's four states, their RK4 sum and last derivative, the element's W_qs), 3 264 B for
-/// the NREL 5 MW's 51 elements; none with the option off.
-pub fn dynamic_inflow_bytes(blade_elements: usize) -> usize {
-    blade_elements * INFLOW_BLOCKS * size_of::<[f32; 4]>()
-}
-
-/// Device bytes one realisation adds with `model.aero.unsteady_airfoil` on
-/// (`shaders/unsteady_airfoil.wgsl`'s `airfoil`): [`AIRFOIL_BLOCKS`] vec4 per blade element (the
-/// four HGM states, their RK4 sum and last derivative, the element's α and W), 3 264 B for the
-/// NREL 5 MW's 51 elements; none with the option off.
-pub fn unsteady_airfoil_bytes(blade_elements: usize) -> usize {
-    blade_elements * AIRFOIL_BLOCKS * size_of::<[f32; 4]>()
+/// Device bytes one realisation adds with `options` of the aerodynamic state options on
+/// (`model.aero.dynamic_inflow`, `model.aero.unsteady_airfoil`; `shaders/bem.wgsl`'s `aero`):
+/// [`AERO_BLOCKS`] vec4 per blade element and option (its four states, their RK4 sum and last
+/// derivative, the element's input to them: W_qs; α and W), 3 264 B an option for the NREL
+/// 5 MW's 51 elements; none with both off.
+pub fn aero_state_bytes(blade_elements: usize, options: usize) -> usize {
+    options * blade_elements * AERO_BLOCKS * size_of::<[f32; 4]>()
 }

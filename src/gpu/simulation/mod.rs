@@ -62,16 +62,16 @@ mod upload;
 
 pub use budget::{HARDWARE_STEPS_PER_DISPATCH, trips_per_evaluation};
 pub use decomposition::{Decomposition, LOADS_BYTES, REQUEST_BYTES};
-pub use memory::{dynamic_inflow_bytes, memory_per_realisation, unsteady_airfoil_bytes};
+pub use memory::{aero_state_bytes, memory_per_realisation};
 
 use crate::ensemble::{Prepared, Raw, Runner, RunnerError};
 use crate::gpu::buffers::{
     bind_group, compute_pipeline_with, encode_dispatches, entry, workgroups,
 };
 use crate::gpu::constants::{
-    AIRFOIL_BINDING, AIRFOIL_BLOCKS, BEM_PHI_BINDING, ENVIRONMENT_GROUP, INFLOW_BINDING,
-    INFLOW_BLOCKS, IO_GROUP, LINE_OUT_BINDING, MAX_CHANNELS, MAX_LINES, MODEL_GROUP,
-    SERIES_BINDING, STATES_BINDING, STATS_BINDING, TURNING_BINDING, TURNING_META_BINDING,
+    AERO_BINDING, AERO_BLOCKS, BEM_PHI_BINDING, ENVIRONMENT_GROUP, IO_GROUP, LINE_OUT_BINDING,
+    MAX_CHANNELS, MAX_LINES, MODEL_GROUP, SERIES_BINDING, STATES_BINDING, STATS_BINDING,
+    TURNING_BINDING, TURNING_META_BINDING,
 };
 use crate::gpu::context::{GpuContext, GpuError};
 use crate::gpu::layout::SimParams;
@@ -262,7 +262,7 @@ impl Simulator {
     ///
     /// [`InflowState::to_array`]: crate::model::dynamic_inflow::InflowState::to_array
     pub fn final_inflow_states(&self, batch: &[Prepared]) -> Result<Vec<Vec<[f64; 4]>>, GpuError> {
-        self.final_element_states(batch, |r| r.dynamic_inflow, INFLOW_BLOCKS, |b| &b.inflow)
+        self.final_aero_states(batch, |r| r.dynamic_inflow.then_some(0))
     }
 
     /// The HGM unsteady airfoil's states ([`HgmState::to_array`], blade-major; zero for the
@@ -272,31 +272,36 @@ impl Simulator {
     ///
     /// [`HgmState::to_array`]: crate::model::unsteady_airfoil::HgmState::to_array
     pub fn final_airfoil_states(&self, batch: &[Prepared]) -> Result<Vec<Vec<[f64; 4]>>, GpuError> {
-        let on = |r: &Rotor| !r.unsteady_airfoils.is_empty();
-        self.final_element_states(batch, on, AIRFOIL_BLOCKS, |b| &b.airfoil)
+        // The airfoil's blocks follow the filter's (`upload::aero_options`).
+        let position =
+            |r: &Rotor| (!r.unsteady_airfoils.is_empty()).then_some(usize::from(r.dynamic_inflow));
+        self.final_aero_states(batch, position)
     }
 
-    /// Block 0 (the state) of each element of a per-element state buffer of `blocks` vec4 per
-    /// element (`buffer` of the readback) after `batch`'s run; empty unless `on` the rotor.
-    fn final_element_states(
+    /// The states of the aerodynamic option at `position(rotor)` among those on
+    /// (`upload::aero_options`) of each element after `batch`'s run; empty when it is off.
+    fn final_aero_states(
         &self,
         batch: &[Prepared],
-        on: impl Fn(&Rotor) -> bool,
-        blocks: usize,
-        buffer: impl Fn(&Readback) -> &Vec<[f32; 4]>,
+        position: impl Fn(&Rotor) -> Option<usize>,
     ) -> Result<Vec<Vec<[f64; 4]>>, GpuError> {
         let Some(first) = batch.first() else {
             return Ok(Vec::new());
         };
         let rotor = &System::new(&first.scenario).rotor;
-        if !on(rotor) {
+        let Some(o) = position(rotor) else {
             return Ok(Vec::new());
-        }
+        };
         let (_, readback) = self.run_device(batch, &vec![false; batch.len()])?;
         let elements = rotor.num_blades * rotor.elements.len();
-        Ok(buffer(&readback)
+        let blocks = AERO_BLOCKS * upload::aero_options(rotor).len();
+        Ok(readback
+            .aero
             .chunks(blocks * elements)
-            .map(|r| r[..elements].iter().map(|x| x.map(f64::from)).collect())
+            .map(|r| {
+                let states = &r[o * AERO_BLOCKS * elements..][..elements];
+                states.iter().map(|x| x.map(f64::from)).collect()
+            })
             .collect())
     }
 
@@ -351,8 +356,7 @@ impl Simulator {
             // So that a dispatch spans less than a chunk (`advance`).
             params.evaluations = params.evaluations.min(fields.evaluations_per_chunk());
         }
-        let inflow = upload::inflow_start(batch, &sys);
-        let airfoil = upload::airfoil_start(batch, &sys);
+        let aero = upload::aero_start(batch, &sys);
         let upload = Batch {
             scenario,
             sys: &sys,
@@ -361,8 +365,7 @@ impl Simulator {
             seas: &sea_data,
             winds: &winds,
             kept,
-            inflow: &inflow,
-            airfoil: &airfoil,
+            aero: &aero,
         };
         let readback = self.dispatch(&upload, &mut fields, batch)?;
         Ok((params, readback))
@@ -419,8 +422,7 @@ impl Simulator {
                 entry(SERIES_BINDING, &out.series),
                 entry(LINE_OUT_BINDING, &out.line_out),
                 entry(BEM_PHI_BINDING, &out.bem_phi),
-                entry(INFLOW_BINDING, &out.inflow),
-                entry(AIRFOIL_BINDING, &out.airfoil),
+                entry(AERO_BINDING, &out.aero),
             ],
         );
         self.advance(

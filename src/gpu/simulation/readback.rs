@@ -28,10 +28,8 @@ pub(super) struct Readback {
     pub turning: Vec<f32>,
     pub meta: Vec<TurningMeta>,
     pub series: Vec<f32>,
-    /// The dynamic-inflow filter's buffer (`upload::inflow_start`'s layout).
-    pub inflow: Vec<[f32; 4]>,
-    /// The HGM states' buffer (`upload::airfoil_start`'s layout).
-    pub airfoil: Vec<[f32; 4]>,
+    /// The aerodynamic states' buffer (`upload::aero_start`'s layout).
+    pub aero: Vec<[f32; 4]>,
 }
 
 impl Simulator {
@@ -39,14 +37,13 @@ impl Simulator {
     pub(super) fn read(&self, out: &Outputs) -> Result<Readback, GpuError> {
         let ctx = &self.ctx;
         let mut encoder = ctx.device.create_command_encoder(&Default::default());
-        let [states, stats, turning, meta, series, inflow, airfoil] = [
+        let [states, stats, turning, meta, series, aero] = [
             &out.states,
             &out.stats,
             &out.turning,
             &out.meta,
             &out.series,
-            &out.inflow,
-            &out.airfoil,
+            &out.aero,
         ]
         .map(|b| staging_for(&ctx.device, &mut encoder, b));
         ctx.queue.submit([encoder.finish()]);
@@ -56,8 +53,7 @@ impl Simulator {
             turning: read_back(ctx, &turning)?,
             meta: read_back(ctx, &meta)?,
             series: read_back(ctx, &series)?,
-            inflow: read_back(ctx, &inflow)?,
-            airfoil: read_back(ctx, &airfoil)?,
+            aero: read_back(ctx, &aero)?,
         })
     }
 }

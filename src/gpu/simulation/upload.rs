@@ -11,10 +11,10 @@ use crate::gpu::buffers::{
 };
 use crate::gpu::catenary::gpu_lines;
 use crate::gpu::constants::{
-    AIRFOIL_BLOCKS, CONTROLLER_BINDING, ENVIRONMENT_GROUP, FATIGUE_CHANNELS_BINDING,
-    FIELD_SAMPLES_BINDING, FIELDS_BINDING, HYDROSTATICS_BINDING, INFLOW_BLOCKS, LINES_BINDING,
-    MODEL_GROUP, MOORING_BINDING, MORISON_BINDING, SIM_BINDING, SPAR_SECTIONS_BINDING,
-    STRIPS_BINDING, WIND_SAMPLES_BINDING, WINDS_BINDING,
+    AERO_BLOCKS, CONTROLLER_BINDING, ENVIRONMENT_GROUP, FATIGUE_CHANNELS_BINDING,
+    FIELD_SAMPLES_BINDING, FIELDS_BINDING, HYDROSTATICS_BINDING, LINES_BINDING, MODEL_GROUP,
+    MOORING_BINDING, MORISON_BINDING, SIM_BINDING, SPAR_SECTIONS_BINDING, STRIPS_BINDING,
+    WIND_SAMPLES_BINDING, WINDS_BINDING,
 };
 use crate::gpu::context::{GpuContext, GpuError};
 use crate::gpu::hydrostatics::spar_sections;
@@ -24,6 +24,7 @@ use crate::gpu::layout::{
 };
 use crate::gpu::morison::{SeaData, strips};
 use crate::gpu::wind::{FieldStream, WindTables};
+use crate::model::bem::Rotor;
 use crate::model::coupled::{self, System};
 use crate::model::divergence::{MAX_ROTOR_RPM, MAX_TILT_DEG};
 use crate::model::frame::{Mat3, Vec3};
@@ -42,10 +43,8 @@ pub(super) struct Batch<'b> {
     pub seas: &'b SeaData,
     pub winds: &'b [WindSeries],
     pub kept: usize,
-    /// [`inflow_start`].
-    pub inflow: &'b [[f32; 4]],
-    /// [`airfoil_start`].
-    pub airfoil: &'b [[f32; 4]],
+    /// [`aero_start`].
+    pub aero: &'b [[f32; 4]],
 }
 
 /// The environment group and the field buffers the host rewrites as the run goes on.
@@ -80,8 +79,7 @@ pub(super) struct Outputs {
     pub series: wgpu::Buffer,
     pub line_out: wgpu::Buffer,
     pub bem_phi: wgpu::Buffer,
-    pub inflow: wgpu::Buffer,
-    pub airfoil: wgpu::Buffer,
+    pub aero: wgpu::Buffer,
 }
 
 impl MassGpu {
@@ -247,49 +245,41 @@ pub(super) fn initial_state(p: &Prepared, keep_slot: Option<usize>) -> SimState 
     }
 }
 
-/// The dynamic-inflow filter's start on the device (`shaders/dynamic_inflow.wgsl`'s
-/// `inflow`): each realisation's filter states from its prepared state (the trim's settled
-/// ones, [`coupled::settle_aero`]), zero RK4 sums and W_qs; one unused value without dynamic
-/// inflow.
-pub(super) fn inflow_start(batch: &[Prepared], sys: &System) -> Vec<[f32; 4]> {
-    aero_start(
-        batch,
-        sys,
-        sys.rotor.dynamic_inflow,
-        INFLOW_BLOCKS,
-        |x, k| coupled::inflow_state(x, k).to_array(),
-    )
+/// The states of element k in a coupled state, as one of `shaders/bem.wgsl`'s `aero` blocks.
+type ElementStates = fn(&coupled::State, usize) -> [f64; 4];
+
+/// The per-element states of `rotor`'s aerodynamic options on, in the order of their blocks in
+/// `aero`: the dynamic-inflow filter's, then the HGM unsteady airfoil's.
+pub(super) fn aero_options(rotor: &Rotor) -> Vec<ElementStates> {
+    let mut options: Vec<ElementStates> = Vec::new();
+    if rotor.dynamic_inflow {
+        options.push(|x, k| coupled::inflow_state(x, k).to_array());
+    }
+    if !rotor.unsteady_airfoils.is_empty() {
+        options.push(|x, k| coupled::airfoil_state(x, k).to_array());
+    }
+    options
 }
 
-/// The HGM unsteady airfoil's start on the device (`shaders/unsteady_airfoil.wgsl`'s
-/// `airfoil`): each realisation's HGM states from its prepared state (the trim's settled
-/// ones, [`coupled::settle_aero`]; zero for elements without unsteady data), zero RK4 sums and
-/// section inputs; one unused value without the unsteady airfoil.
-pub(super) fn airfoil_start(batch: &[Prepared], sys: &System) -> Vec<[f32; 4]> {
-    let on = !sys.rotor.unsteady_airfoils.is_empty();
-    aero_start(batch, sys, on, AIRFOIL_BLOCKS, |x, k| {
-        coupled::airfoil_state(x, k).to_array()
-    })
-}
-
-/// A per-element aerodynamic state buffer's start, realisation-major with `blocks` vec4 per
-/// element (block 0 the state `states(x, k)` of element k in prepared state x, the others
-/// zero); one unused value when the option is not `on`.
-fn aero_start(
-    batch: &[Prepared],
-    sys: &System,
-    on: bool,
-    blocks: usize,
-    states: impl Fn(&coupled::State, usize) -> [f64; 4],
-) -> Vec<[f32; 4]> {
-    let elements = sys.rotor.num_blades * sys.rotor.elements.len();
-    if !on {
+/// The aerodynamic states' start on the device (`shaders/bem.wgsl`'s `aero`, `aero_slot`'s
+/// layout: realisation-major, [`AERO_BLOCKS`] blocks per element of each option on): each
+/// option's states of each realisation from its prepared state (the trim's settled ones,
+/// [`coupled::settle_aero`]; zero for the elements without unsteady data), zero RK4 sums
+/// and inputs; one unused value with both options off.
+pub(super) fn aero_start(batch: &[Prepared], sys: &System) -> Vec<[f32; 4]> {
+    let options = aero_options(&sys.rotor);
+    if options.is_empty() {
         return vec![[0.0; 4]];
     }
+    let elements = sys.rotor.num_blades * sys.rotor.elements.len();
+    let blocks = AERO_BLOCKS * options.len();
     let mut out = vec![[0.0; 4]; batch.len() * blocks * elements];
     for (r, p) in batch.iter().enumerate() {
-        for k in 0..elements {
-            out[r * blocks * elements + k] = states(&p.state, k).map(|v| v as f32);
+        for (o, states) in options.iter().enumerate() {
+            let first = (r * blocks + o * AERO_BLOCKS) * elements;
+            for k in 0..elements {
+                out[first + k] = states(&p.state, k).map(|v| v as f32);
+            }
         }
     }
     out
@@ -407,8 +397,7 @@ impl Simulator {
                 n * b.sys.mooring.lines.len(),
             ),
             bem_phi: output_buffer::<f32>(device, "bem phi", n * elements),
-            inflow: readable_storage(device, "inflow", b.inflow),
-            airfoil: readable_storage(device, "airfoil", b.airfoil),
+            aero: readable_storage(device, "aero", b.aero),
         })
     }
 }
