@@ -1,7 +1,8 @@
 //! Parity of the GPU ensemble simulation with the HGM unsteady airfoil (`[model.aero]
 //! unsteady_airfoil`: shaders/unsteady_airfoil.wgsl, its states in the kernel's RK4 stages)
 //! with the CPU reference (src/model/unsteady_airfoil.rs, f64), in both decompositions: the
-//! HGM states themselves after one step, then 20 s of two realisations of the OC3 turbine
+//! HGM states themselves after one step (alone and with dynamic inflow on, whose filter's
+//! states precede them on the device), then 20 s of two realisations of the OC3 turbine
 //! trimmed at rated wind (the states start settled, uploaded from the trim) in IEC class B
 //! turbulence, whose gusts move each element's α faster than the states follow (issue 16,
 //! "CPU–GPU parity on lavapipe for every new state and option").
