@@ -412,21 +412,26 @@ impl Lookup<'_> {
     }
 }
 
-/// Inductions, residual and polar coefficients at one (reflected) inflow angle.
+/// What the residual evaluation at one (reflected) inflow angle produces beyond the residual:
+/// the inductions, the polar's c_l and c_d (as looked up, before the reflection), and the
+/// angle's sine and cosine, which the loads reuse where their φ is that angle. Only what
+/// the loads need: [`brent`] copies it at each iterate.
 #[derive(Debug, Clone, Copy)]
 struct Induction {
-    residual: f64,
     a: f64,
     a_prime: f64,
-    coefficients: Coefficients,
+    lift_drag: (f64, f64),
+    sin_cos: (f64, f64),
 }
 
-/// The solved (reflected) inflow angle, the width of its final bracket and what the
-/// residual evaluation there produced (kept so that the loads need no further evaluation).
+/// The solved (reflected) inflow angle, the width of its final bracket, the residual there
+/// and what the residual evaluation there produced (kept so that the loads need no further
+/// evaluation).
 #[derive(Debug, Clone, Copy)]
 struct Root<T> {
     phi: f64,
     bracket: f64,
+    residual: f64,
     at: T,
 }
 
@@ -496,7 +501,7 @@ impl<'a> Section<'a> {
     }
 
     /// Ning's residual and the inductions at reflected angle `phi_c` (module docs).
-    fn induction(&self, phi_c: f64) -> Induction {
+    fn induction(&self, phi_c: f64) -> (f64, Induction) {
         let (s, c) = phi_c.sin_cos();
         // One reflection of the velocity triangle reverses the lift the momentum balance sees.
         // The polar wraps α, so the unwrapped reflection serves.
@@ -544,18 +549,19 @@ impl<'a> Section<'a> {
         } else {
             0.0
         };
-        Induction {
-            residual,
+        let induction = Induction {
             a,
             a_prime,
-            coefficients,
-        }
+            lift_drag: (coefficients.cl, coefficients.cd),
+            sin_cos: (s, c),
+        };
+        (residual, induction)
     }
 
     /// [`Self::induction`] as a [`Sample`] for [`brent`].
     fn sample(&self, phi_c: f64) -> Sample<Induction> {
-        let induction = self.induction(phi_c);
-        (phi_c, induction.residual, induction)
+        let (residual, induction) = self.induction(phi_c);
+        (phi_c, residual, induction)
     }
 }
 
@@ -645,6 +651,7 @@ fn brent<T: Copy>(f: impl Fn(f64) -> Sample<T>, start_a: Sample<T>, start_b: Sam
     Root {
         phi: b,
         bracket,
+        residual: fb,
         at: tb,
     }
 }
@@ -730,17 +737,23 @@ fn solve_element_from(
     } = inputs;
     let theta = element.twist + pitch;
     // The loss factor F at the solved φ, for the skewed-wake correction; 1 without induction
-    // (a = 0 there, which the correction leaves at 0).
-    let (phi, induction, phi_bracket, loss) = if vx.abs() < MIN_VELOCITY || vy.abs() < MIN_VELOCITY
-    {
+    // (a = 0 there, which the correction leaves at 0). `root.phi` is the reflected angle.
+    let (phi, root, loss) = if vx.abs() < MIN_VELOCITY || vy.abs() < MIN_VELOCITY {
         let phi = vx.atan2(vy);
+        let c = lookup.coefficients(phi - theta);
         let none = Induction {
-            residual: 0.0,
             a: 0.0,
             a_prime: 0.0,
-            coefficients: lookup.coefficients(phi - theta),
+            lift_drag: (c.cl, c.cd),
+            sin_cos: phi.sin_cos(),
         };
-        (phi, none, 0.0, 1.0)
+        let root = Root {
+            phi,
+            bracket: 0.0,
+            residual: 0.0,
+            at: none,
+        };
+        (phi, root, 1.0)
     } else {
         let section = Section::new(rotor, element, lookup, theta, vx, vy);
         let root = previous_phi
@@ -753,8 +766,9 @@ fn solve_element_from(
         } else {
             1.0
         };
-        (section.physical_phi(root.phi), root.at, root.bracket, loss)
+        (section.physical_phi(root.phi), root, loss)
     };
+    let induction = root.at;
     let a = induction
         .a
         .clamp(AXIAL_INDUCTION_RANGE.0, AXIAL_INDUCTION_RANGE.1);
@@ -780,30 +794,38 @@ fn solve_element_from(
     // but keeps the root's precision: the triangle's angle as a function of the root's φ
     // (through a) is steep where a fixed-point BEM iteration diverges, and would magnify the
     // root's rounding (f32 on the GPU: rotor totals 10× further from the CPU's).
-    let (a, phi, coef) = if (skewed, a_prime) == quasi_steady {
-        (skewed, phi, induction.coefficients)
+    let (a, phi, (cl, cd)) = if (skewed, a_prime) == quasi_steady {
+        (skewed, phi, induction.lift_drag)
     } else {
         let triangle = |a: f64, a_prime: f64| (vx * (1.0 - a)).atan2(vy * (1.0 + a_prime));
         let phi = phi + (triangle(skewed, a_prime) - triangle(quasi_steady.0, quasi_steady.1));
-        (skewed, phi, lookup.coefficients(phi - theta))
+        let c = lookup.coefficients(phi - theta);
+        (skewed, phi, (c.cl, c.cd))
     };
     let w = (vx * (1.0 - a)).hypot(vy * (1.0 + a_prime));
     let alpha = phi - theta;
-    let coef = airfoil.map_or(coef, |(foil, state)| {
-        foil.coefficients(&state, &SectionInputs::rigid(alpha, w, element.chord))
+    let (cl, cd) = airfoil.map_or((cl, cd), |(foil, state)| {
+        let c = foil.coefficients(&state, &SectionInputs::rigid(alpha, w, element.chord));
+        (c.cl, c.cd)
     });
-    let (s, c) = phi.sin_cos();
+    // The root's sine and cosine where φ is the root (the usual reflection, V_x, V_y > 0,
+    // is the identity): the same bits as a fresh `sin_cos`.
+    let (s, c) = if phi.to_bits() == root.phi.to_bits() {
+        induction.sin_cos
+    } else {
+        phi.sin_cos()
+    };
     let q = 0.5 * air_density * w * w * element.chord;
     ElementSolution {
         phi,
         alpha,
         a,
         a_prime,
-        normal_force: q * (coef.cl * c + coef.cd * s),
-        tangential_force: q * (coef.cl * s - coef.cd * c),
+        normal_force: q * (cl * c + cd * s),
+        tangential_force: q * (cl * s - cd * c),
         relative_speed: w,
-        residual: induction.residual,
-        phi_bracket,
+        residual: root.residual,
+        phi_bracket: root.bracket,
         quasi_steady_a: quasi_steady.0,
         quasi_steady_induced: dynamic_inflow::quasi_steady_induced(
             quasi_steady.0,
@@ -870,6 +892,7 @@ fn solve_inflow_angle(section: &Section) -> Root<Induction> {
             Root {
                 phi: ends[best],
                 bracket: FRAC_PI_2,
+                residual: values[best].1,
                 at: values[best].2,
             }
         }
