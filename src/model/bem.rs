@@ -122,12 +122,13 @@
 //!   [`RotorLoads`] it writes into (the coupled model keeps one per realisation, so it is part
 //!   of the realisation's state and the answer may depend on it only through which root is
 //!   found). Where that φ, reflected for the current velocity signs, lies in the windmill
-//!   region (0, π/2], R is evaluated there and at φ ± 0.01, 0.05, 0.25 rad (clamped to the
-//!   region, on the side the sign of R points to first) until a sign change brackets a root;
-//!   Brent then starts from a bracket with one end next to the root and needs ≈ 3 steps:
-//!   ≈ 5.5 evaluations per element instead of ≈ 13.6 at the benchmark's one-step change. With
-//!   no sign change, or a previous φ in the propeller-brake or reversed regions, Ning's
-//!   bracketing runs as before. Both find a root pinned to [`PHI_TOLERANCE`]; where the
+//!   region (0, π/2], R is evaluated there, then a Newton step past the root with the
+//!   previous solve's slope dR/dφ (and once more with the secant slope if that fell short),
+//!   then at φ ± 0.01, 0.05, 0.25 rad (clamped to the region, on the side the sign of R points
+//!   to first) until a sign change brackets a root; Brent then starts from a bracket with both
+//!   ends next to the root: ≈ 4.6 evaluations per element in the design case (5.4 with the
+//!   fixed half-widths alone) instead of ≈ 13.6 cold. With no sign change, or a previous φ in
+//!   the propeller-brake or reversed regions, Ning's bracketing runs as before. Both find a root pinned to [`PHI_TOLERANCE`]; where the
 //!   windmill region holds a single root (every state of the `tests/bem.rs` sweeps) it is the
 //!   cold start's root; where it holds several, the warm start follows the one continuous
 //!   with the previous step. A fresh [`RotorLoads::new`], or
@@ -279,6 +280,9 @@ pub struct ElementSolution {
     /// The quasi-steady induced velocities W_qs = (−a V_x, a′ V_y) of the solve, m/s: the
     /// dynamic-inflow filter's input.
     pub quasi_steady_induced: [f64; 2],
+    /// dR/dφ of the solve's reflected residual at its root (0 where unknown), from which the
+    /// next warm start takes its first bracket ([`warm_inflow_angle`]).
+    slope: f64,
 }
 
 /// Aerodynamic loads of the whole rotor.
@@ -432,6 +436,8 @@ struct Root<T> {
     phi: f64,
     bracket: f64,
     residual: f64,
+    /// dR/dφ there, from the last two distinct iterates (0 where there are none).
+    slope: f64,
     at: T,
 }
 
@@ -648,10 +654,14 @@ fn brent<T: Copy>(f: impl Fn(f64) -> Sample<T>, start_a: Sample<T>, start_b: Sam
         c = a;
     }
     let bracket = if fb == 0.0 { 0.0 } else { (c - b).abs() };
+    // The partner nearest b: c once the bracket has closed, else the previous iterate.
+    let (x, fx) = if c != b { (c, fc) } else { (a, fa) };
+    let slope = (fx - fb) / (x - b);
     Root {
         phi: b,
         bracket,
         residual: fb,
+        slope: if slope.is_finite() { slope } else { 0.0 },
         at: tb,
     }
 }
@@ -717,14 +727,14 @@ struct ElementInputs<'a> {
     airfoil: Option<(&'a HgmAirfoil, HgmState)>,
 }
 
-/// [`solve_element`] with an optional polar index and an optional previous inflow angle
-/// (physical, rad) to warm-start from.
+/// [`solve_element`] with an optional polar index and an optional previous solution (its
+/// physical inflow angle, rad, and its residual's slope) to warm-start from.
 fn solve_element_from(
     rotor: &Rotor,
     element: &BladeElement,
     lookup: Lookup,
     inputs: &ElementInputs,
-    previous_phi: Option<f64>,
+    previous: Option<&ElementSolution>,
     skew: Option<ElementSkew>,
 ) -> ElementSolution {
     let &ElementInputs {
@@ -751,13 +761,14 @@ fn solve_element_from(
             phi,
             bracket: 0.0,
             residual: 0.0,
+            slope: 0.0,
             at: none,
         };
         (phi, root, 1.0)
     } else {
         let section = Section::new(rotor, element, lookup, theta, vx, vy);
-        let root = previous_phi
-            .and_then(|phi| warm_inflow_angle(&section, section.physical_phi(phi)))
+        let root = previous
+            .and_then(|p| warm_inflow_angle(&section, section.physical_phi(p.phi), p.slope))
             .unwrap_or_else(|| solve_inflow_angle(&section));
         // The reflections keep |sin φ|, so F is the physical angle's; only the correction
         // needs it (one exp and acos pair more per element).
@@ -826,6 +837,7 @@ fn solve_element_from(
         relative_speed: w,
         residual: root.residual,
         phi_bracket: root.bracket,
+        slope: root.slope,
         quasi_steady_a: quasi_steady.0,
         quasi_steady_induced: dynamic_inflow::quasi_steady_induced(
             quasi_steady.0,
@@ -836,6 +848,12 @@ fn solve_element_from(
     }
 }
 
+/// How far past the root [`warm_inflow_angle`]'s Newton ends lie, in units of the predicted
+/// step: 1 % beyond, so that a slope off by less than 1 % still brackets. Tuned on the
+/// design case's instruction count (1.5 → 1.1 → 1.02 → 1.005 → 1.001: closer ends make
+/// Brent's first step better, until too many fall short).
+const NEWTON_OVERSHOOT: f64 = 1.01;
+
 /// Half-widths of the brackets tried around the previous inflow angle, rad: the first holds
 /// one RK4 step's change (≲ 1e-3 rad at dt = 0.05 s) with a wide margin; each next one is 5×
 /// wider, and then Ning's bracketing takes over.
@@ -844,12 +862,39 @@ pub const WARM_HALF_WIDTHS: [f64; 3] = [0.01, 0.05, 0.25];
 /// The root in the windmill region (0, π/2] next to the previous reflected angle `phi0`
 /// (module docs, "Speed"), or `None` when `phi0` is outside that region or no bracket of
 /// [`WARM_HALF_WIDTHS`] around it shows a sign change.
-fn warm_inflow_angle(section: &Section, phi0: f64) -> Option<Root<Induction>> {
+///
+/// The first brackets tried end a Newton step past the root: from φ₀ with the previous
+/// solve's `slope` (dR/dφ), `φ₁ = φ₀ − NEWTON_OVERSHOOT R(φ₀)/slope`; where R(φ₁) has R(φ₀)'s
+/// sign (φ₁ fell short), once more from φ₁ with the secant slope through both. Both stay
+/// within the first warm half-width of φ₀. Brent's first step from such a bracket lands far
+/// closer to the root than from a fixed half-width, so it needs fewer steps (BENCHMARKS.md,
+/// "The design case, fourth step"). A slope of 0 (unknown) makes the first try the first fixed
+/// half-width; with no sign change after both tries the fixed half-widths follow. Whichever
+/// bracket is found, Brent pins the root to [`PHI_TOLERANCE`].
+fn warm_inflow_angle(section: &Section, phi0: f64, slope: f64) -> Option<Root<Induction>> {
     if !(PHI_EPSILON..=FRAC_PI_2).contains(&phi0) {
         return None;
     }
     let r = |phi: f64| section.sample(phi);
     let centre = r(phi0);
+    let h = WARM_HALF_WIDTHS[0];
+    let (lowest, highest) = ((phi0 - h).max(PHI_EPSILON), (phi0 + h).min(FRAC_PI_2));
+    let (mut near, mut slope) = (centre, slope);
+    for _ in 0..2 {
+        let step = (-NEWTON_OVERSHOOT * near.1 / slope).clamp(-h, h);
+        // A step too small to move φ (R(φ) ≈ 0) still leaves it, by Brent's tolerance.
+        let step = if step.abs() < PHI_TOLERANCE {
+            PHI_TOLERANCE.copysign(step)
+        } else {
+            step
+        };
+        let end = r((near.0 + step).clamp(lowest, highest));
+        if near.1 * end.1 <= 0.0 {
+            return Some(brent(r, end, near));
+        }
+        slope = (end.1 - near.1) / (end.0 - near.0);
+        near = end;
+    }
     // R(π/2) = 1 + k′cos φ / λᵣ is positive unless the lift is strongly negative, so R
     // typically rises through the root: search first on the side the sign of R(φ₀) points
     // to (a heuristic for speed only; either side's sign change brackets a root).
@@ -893,6 +938,7 @@ fn solve_inflow_angle(section: &Section) -> Root<Induction> {
                 phi: ends[best],
                 bracket: FRAC_PI_2,
                 residual: values[best].1,
+                slope: 0.0,
                 at: values[best].2,
             }
         }
@@ -997,7 +1043,7 @@ pub fn rotor_loads_with_states(
                 polar: &rotor.polars[element.polar],
                 index: Some(&out.polar_indices[element.polar]),
             };
-            let previous = warm.then_some(out.elements[blade * n + i].phi);
+            let previous = warm.then_some(&out.elements[blade * n + i]);
             let element_skew = skew.map(|(angle, downwind)| ElementSkew {
                 angle,
                 azimuth_from_downwind: psi - downwind,
