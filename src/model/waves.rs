@@ -595,10 +595,7 @@ impl Sea {
                 step_angle = sin_cos(&rate_phase.map(|r| r * run.ds));
                 step_up = exp(&rate_depth.map(|r| r * run.ds));
             }
-            let mut lanes = Walk::new(std::array::from_fn(|i| {
-                let at = |(sin, cos): &([f64; N], [f64; N])| (sin[i], cos[i]);
-                Recurrence::new(&terms[i], up[i], at(&angle), at(&step_angle), step_up[i])
-            }));
+            let mut lanes = Walk::new(terms, &up, &angle, &step_angle, &step_up);
             let run = Run { len, ..*run };
             if deep {
                 lanes.walk::<true>(&coefficients, &run, sums);
@@ -868,50 +865,8 @@ impl<const N: usize> Coefficients<N> {
     }
 }
 
-/// One component along a run: the phasors `e^{kz} e^{iθ}` and `e^{−k(z+2h)} e^{iθ}` at the
-/// current point and their factors per step.
-#[derive(Debug, Clone, Copy, Default)]
-struct Recurrence {
-    up: Phasor,
-    down: Phasor,
-}
-
-/// A complex number z advanced by `z ← z · step`.
-#[derive(Debug, Clone, Copy, Default)]
-struct Phasor {
-    re: f64,
-    im: f64,
-    step_re: f64,
-    step_im: f64,
-}
-
-impl Recurrence {
-    /// At the run's first point, where `e^{kz}` is `up` and `(sin θ, cos θ)` is `angle`, with
-    /// steps `step_up` = `e^{k δz}` and `step_angle` = `(sin δ, cos δ)`.
-    fn new(
-        w: &Terms,
-        up: f64,
-        (sin, cos): (f64, f64),
-        (step_sin, step_cos): (f64, f64),
-        step_up: f64,
-    ) -> Self {
-        // e^{kz} e^{−k(z+2h)} = e^{−2kh}; where e^{kz} underflows, so does e^{−2kh} ≤ e^{2kz}.
-        let down = if up > 0.0 { w.e2 / up } else { 0.0 };
-        let phasor = |size: f64, step: f64| Phasor {
-            re: size * cos,
-            im: size * sin,
-            step_re: step * step_cos,
-            step_im: step * step_sin,
-        };
-        Self {
-            up: phasor(up, step_up),
-            down: phasor(down, 1.0 / step_up),
-        }
-    }
-}
-
-/// The [`Phasor`]s of a group, field by field, so that each update is one vector operation
-/// over the group.
+/// A group's complex numbers z, each advanced by `z ← z · step`, field by field, so that each
+/// update is one vector operation over the group.
 struct Lanes<const N: usize> {
     re: [f64; N],
     im: [f64; N],
@@ -920,15 +875,6 @@ struct Lanes<const N: usize> {
 }
 
 impl<const N: usize> Lanes<N> {
-    fn of(p: &[Phasor; N]) -> Self {
-        Self {
-            re: p.map(|p| p.re),
-            im: p.map(|p| p.im),
-            step_re: p.map(|p| p.step_re),
-            step_im: p.map(|p| p.step_im),
-        }
-    }
-
     /// Moves every lane to the next point of the run.
     #[inline(always)]
     fn step(&mut self) {
@@ -946,11 +892,40 @@ struct Walk<const N: usize> {
     down: Lanes<N>,
 }
 
+/// A `(sin, cos)` pair of lanes.
+type SinCos<const N: usize> = ([f64; N], [f64; N]);
+
 impl<const N: usize> Walk<N> {
-    fn new(r: [Recurrence; N]) -> Self {
+    /// The phasors `e^{kz} e^{iθ}` and `e^{−k(z+2h)} e^{iθ}` at the run's first point, where
+    /// `e^{kz}` is `up` and `(sin θ, cos θ)` is `angle`, with their factors per step from
+    /// `step_up` = `e^{k δz}` and `step_angle` = `(sin δ, cos δ)`. Built lane-wise in place
+    /// (the former per-component records, transposed, cost a copy and a call per group and run).
+    #[inline(always)]
+    fn new(
+        terms: &[Terms; N],
+        up: &[f64; N],
+        (sin, cos): &SinCos<N>,
+        (step_sin, step_cos): &SinCos<N>,
+        step_up: &[f64; N],
+    ) -> Self {
+        // e^{kz} e^{−k(z+2h)} = e^{−2kh}; where e^{kz} underflows, so does e^{−2kh} ≤ e^{2kz}.
+        let down = std::array::from_fn(|i| {
+            if up[i] > 0.0 {
+                terms[i].e2 / up[i]
+            } else {
+                0.0
+            }
+        });
+        let step_down = step_up.map(|s| 1.0 / s);
+        let lanes = |size: &[f64; N], step: &[f64; N]| Lanes {
+            re: std::array::from_fn(|i| size[i] * cos[i]),
+            im: std::array::from_fn(|i| size[i] * sin[i]),
+            step_re: std::array::from_fn(|i| step[i] * step_cos[i]),
+            step_im: std::array::from_fn(|i| step[i] * step_sin[i]),
+        };
         Self {
-            up: Lanes::of(&r.map(|r| r.up)),
-            down: Lanes::of(&r.map(|r| r.down)),
+            up: lanes(up, step_up),
+            down: lanes(&down, &step_down),
         }
     }
 
