@@ -813,7 +813,11 @@ fn solve_element_from(
         let c = lookup.coefficients(phi - theta);
         (skewed, phi, (c.cl, c.cd))
     };
-    let w = (vx * (1.0 - a)).hypot(vy * (1.0 + a_prime));
+    // √(x² + y²) directly, not `hypot`: the speeds are far from overflow and underflow, and
+    // its error (≤ 1.5 ulp against hypot's 1) is far below the root's tolerance, for a fifth
+    // of hypot's instructions.
+    let (wx, wy) = (vx * (1.0 - a), vy * (1.0 + a_prime));
+    let w = (wx * wx + wy * wy).sqrt();
     let alpha = phi - theta;
     let (cl, cd) = airfoil.map_or((cl, cd), |(foil, state)| {
         let c = foil.coefficients(&state, &SectionInputs::rigid(alpha, w, element.chord));
