@@ -121,13 +121,14 @@
 //! - **Warm start.** [`rotor_loads`] reads each element's previous φ from the
 //!   [`RotorLoads`] it writes into (the coupled model keeps one per realisation, so it is part
 //!   of the realisation's state and the answer may depend on it only through which root is
-//!   found). Where that φ, reflected for the current velocity signs, lies in the windmill
+//!   found), moved to the current V_x, V_y through the velocity triangle with its inductions.
+//!   Where that φ, reflected for the current velocity signs, lies in the windmill
 //!   region (0, π/2], R is evaluated there, then a Newton step past the root with the
 //!   previous solve's slope dR/dφ (and once more with the secant slope if that fell short),
 //!   then at φ ± 0.01, 0.05, 0.25 rad (clamped to the region, on the side the sign of R points
 //!   to first) until a sign change brackets a root; Brent then starts from a bracket with both
-//!   ends next to the root: ≈ 4.6 evaluations per element in the design case (5.4 with the
-//!   fixed half-widths alone) instead of ≈ 13.6 cold. With no sign change, or a previous φ in
+//!   ends next to the root: ≈ 3.8 evaluations per element in the design case (5.4 with the
+//!   previous φ and the fixed half-widths alone) instead of ≈ 13.6 cold. With no sign change, or a previous φ in
 //!   the propeller-brake or reversed regions, Ning's bracketing runs as before. Both find a root pinned to [`PHI_TOLERANCE`]; where the
 //!   windmill region holds a single root (every state of the `tests/bem.rs` sweeps) it is the
 //!   cold start's root; where it holds several, the warm start follows the one continuous
@@ -611,7 +612,11 @@ fn brent<T: Copy>(f: impl Fn(f64) -> Sample<T>, start_a: Sample<T>, start_b: Sam
             (b, fb, tb) = (c, fc, tc);
             (c, fc, tc) = (a, fa, ta);
         }
-        let tol = 2.0 * f64::EPSILON * b.abs() + 0.5 * PHI_TOLERANCE;
+        // Numerical Recipes' tol is 2ε|b| + PHI_TOLERANCE/2, whose converged bracket may be
+        // up to 4ε|b| wider than PHI_TOLERANCE; without the ε term it is at most that, as
+        // `ElementSolution::phi_bracket` promises, and a step of tol ≫ ulp(b) (|b| ≤ π) still
+        // moves b.
+        let tol = 0.5 * PHI_TOLERANCE;
         let xm = 0.5 * (c - b);
         if xm.abs() <= tol || fb == 0.0 {
             // Converged: (a, b, c) is now a fixed point of the iteration, so leaving the loop
@@ -767,8 +772,14 @@ fn solve_element_from(
         (phi, root, 1.0)
     } else {
         let section = Section::new(rotor, element, lookup, theta, vx, vy);
+        // The warm start's centre: at a converged root φ = atan2(V_x (1 − a), V_y (1 + a′)),
+        // so the triangle's angle with the previous solve's inductions moves the previous root
+        // with this call's V_x, V_y and leaves the solve only the inductions' change.
         let root = previous
-            .and_then(|p| warm_inflow_angle(&section, section.physical_phi(p.phi), p.slope))
+            .and_then(|p| {
+                let predicted = (vx * (1.0 - p.quasi_steady_a)).atan2(vy * (1.0 + p.a_prime));
+                warm_inflow_angle(&section, section.physical_phi(predicted), p.slope)
+            })
             .unwrap_or_else(|| solve_inflow_angle(&section));
         // The reflections keep |sin φ|, so F is the physical angle's; only the correction
         // needs it (one exp and acos pair more per element).
@@ -853,10 +864,10 @@ fn solve_element_from(
 }
 
 /// How far past the root [`warm_inflow_angle`]'s Newton ends lie, in units of the predicted
-/// step: 1 % beyond, so that a slope off by less than 1 % still brackets. Tuned on the
-/// design case's instruction count (1.5 → 1.1 → 1.02 → 1.005 → 1.001: closer ends make
-/// Brent's first step better, until too many fall short).
-const NEWTON_OVERSHOOT: f64 = 1.01;
+/// step: 0.3 % beyond, so that a slope off by less than that still brackets. Tuned on the
+/// design case's instruction count (BENCHMARKS.md, "The design case, fourth step": closer
+/// ends make Brent's first step better, until too many fall short).
+const NEWTON_OVERSHOOT: f64 = 1.003;
 
 /// Half-widths of the brackets tried around the previous inflow angle, rad: the first holds
 /// one RK4 step's change (≲ 1e-3 rad at dt = 0.05 s) with a wide margin; each next one is 5×
