@@ -16,10 +16,16 @@ const DATA: &str = "scenarios/data/nrel5mw";
 
 /// The NREL 5 MW rotor on the OC3 tower, as the default scenario defines it (hub radius
 /// 1.5 m, tip 63 m, precone 2.5°, tilt 5°, apex ≈ (−5.000, 0, 90.000)).
+/// The OC3 scenario's rotor, isolated: the tower's potential flow (on by default, the OC3
+/// deck's `TwrPotent = 1`) is tests/tower_influence.rs's; the references here (CCBlade, WT_Perf,
+/// ROSCO's tables) are of the rotor alone.
 fn nrel5mw() -> Rotor {
-    fowt::scenario::load(std::path::Path::new("scenarios/oc3_hywind.toml"), &[])
-        .unwrap()
-        .rotor
+    fowt::scenario::load(
+        std::path::Path::new("scenarios/oc3_hywind.toml"),
+        &["model.aero.tower_potential=false".to_string()],
+    )
+    .unwrap()
+    .rotor
 }
 
 fn rpm_for_tsr(rotor: &Rotor, tsr: f64, wind: f64) -> f64 {

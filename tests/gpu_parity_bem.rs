@@ -255,9 +255,20 @@ fn bem_gpu_matches_cpu_with_tower_shadow_downwind() {
 }
 
 /// The OC3 scenario with `overrides`.
+/// The OC3 scenario with `overrides` on the axisymmetric quasi-steady BEM: the skewed wake and
+/// the tower's potential flow (on by default, the OC3 deck's) off unless `overrides` switch
+/// them on, so that each test exercises its option alone on its own bound.
 fn load(overrides: &[String]) -> fowt::scenario::Scenario {
-    fowt::scenario::load(Path::new("scenarios/oc3_hywind.toml"), overrides)
-        .expect("OC3 scenario loads")
+    let plain = [
+        "model.aero.skewed_wake=false",
+        "model.aero.tower_potential=false",
+    ];
+    let all: Vec<String> = plain
+        .iter()
+        .map(|o| o.to_string())
+        .chain(overrides.iter().cloned())
+        .collect();
+    fowt::scenario::load(Path::new("scenarios/oc3_hywind.toml"), &all).expect("OC3 scenario loads")
 }
 
 /// Issue 4's criterion: 1e-4 of Σ|contributions| on the totals.

@@ -50,10 +50,13 @@ fn scenario(overrides: &[&str]) -> fowt::scenario::Scenario {
         .expect("OC3 scenario loads")
 }
 
-/// The OC3 rotor with the tower models `models`.
+/// The OC3 rotor with the tower models `models` and no skewed-wake correction (on by
+/// default), so that an element's solve depends on its own inflow only and can be compared
+/// with the element solved alone.
 fn rotor(models: TowerInfluenceModels) -> Rotor {
     let mut rotor = scenario(&[]).rotor;
     rotor.tower.models = models;
+    rotor.skewed_wake = false;
     rotor
 }
 
@@ -350,9 +353,10 @@ fn rotor_thrust_and_torque_dip_three_times_a_revolution() {
 #[test]
 fn the_scenario_holds_the_oc3_tower() {
     // The r-test AeroDyn tower (TwrElev, TwrDiam; scenarios/data/nrel5mw/tower_oc3.csv):
-    // 6.5 m at 10 m (the platform top), 3.87 m at 87.6 m (the yaw bearing), C_d = 1.
+    // 6.5 m at 10 m (the platform top), 3.87 m at 87.6 m (the yaw bearing), C_d = 1; the
+    // deck's TwrPotent = 1, TwrShadow = 0 by default.
     let tower = scenario(&[]).rotor.tower;
-    assert_eq!(tower.models, TowerInfluenceModels::default());
+    assert_eq!(tower.models, POTENTIAL);
     assert_eq!(tower.section(10.0), Some((6.5, 1.0)));
     assert_eq!(tower.section(87.6), Some((3.87, 1.0)));
     let (d, _) = tower.section(48.8).expect("mid-tower station");

@@ -39,8 +39,16 @@ fn attached_flow_keeps_the_static_polar() {
     // Region 2 (8 m/s, fine pitch): no element stalls. At the trimmed start each element's
     // HGM states are its steady state, whose C_l, C_d are the static polar's wherever
     // f_st ∈ [0, 1] (module docs of src/model/unsteady_airfoil.rs): the element loads equal the
-    // static-polar BEM's but for rounding, and the states' derivative vanishes.
-    let base = [DT, "wind.speed=8", "simulation.duration=30"];
+    // static-polar BEM's but for rounding, and the states' derivative vanishes. Without the
+    // tower's potential flow (on by default): its dip as a blade passes the tower lasts
+    // ≈ 0.1 s at the tip, which HGM lags by design (7.7e-3 of the largest thrust over the
+    // run below), so it is no slowly varying α.
+    let base = [
+        DT,
+        "wind.speed=8",
+        "simulation.duration=30",
+        "model.aero.tower_potential=false",
+    ];
     let trimmed = Trimmed::new(&[&base[..], &["model.aero.unsteady_airfoil=true"]].concat());
     let (s, sys) = (&trimmed.scenario, &trimmed.system);
     let (x0, c) = (trimmed.start, trimmed.controller);

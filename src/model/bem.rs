@@ -1097,13 +1097,17 @@ pub fn rotor_loads_with_states(
     };
 }
 
-/// Steady loads in uniform wind `wind_speed` (m/s) on the undisplaced platform at rotor speed
-/// `rpm` and collective pitch `pitch_deg` (degrees), evaluated at azimuth 0.
+/// Steady loads of the isolated rotor (the tower's influence left out, as WT_Perf and
+/// CCBlade compute the published Cp and Ct) in uniform wind `wind_speed` (m/s) on the
+/// undisplaced platform at rotor speed `rpm` and collective pitch `pitch_deg` (degrees),
+/// evaluated at azimuth 0.
 ///
 /// Shaft tilt makes each blade's loads vary once per revolution, but for three (or more)
 /// equally spaced blades the once-per-revolution terms cancel in the rotor totals, leaving a
 /// B-per-revolution ripple of second order in the tilt; one azimuth therefore stands for the
-/// average (the integration tests bound the ripple).
+/// average (the integration tests bound the ripple). The tower's potential flow is no such
+/// ripple: it speeds the blades beside it up and slows the one passing it (−0.24 % torque over
+/// a revolution, +0.75 % at azimuth 0), which the trim averages over the passage.
 pub fn steady(
     rotor: &Rotor,
     air_density: f64,
@@ -1111,6 +1115,10 @@ pub fn steady(
     rpm: f64,
     pitch_deg: f64,
 ) -> RotorLoads {
+    let rotor = &Rotor {
+        tower: Tower::default(),
+        ..rotor.clone()
+    };
     let mut out = RotorLoads::new(rotor);
     let state = RotorState {
         azimuth: 0.0,

@@ -252,8 +252,8 @@ pub struct AeroFile {
     #[serde(default)]
     pub drag_in_tangential_induction: bool,
     /// Pitt–Peters skewed-wake correction of the axial induction (AeroDyn 15 `SkewMod = 2`,
-    /// the OC3 deck's choice). Off by default for now, so that the verified numbers stay.
-    #[serde(default)]
+    /// the OC3 deck's choice, so on by default).
+    #[serde(default = "AeroFile::on")]
     pub skewed_wake: bool,
     /// Øye's dynamic inflow: the induced velocities of each blade element lag the
     /// quasi-steady BEM's through Øye's two filters, with τ₁ from the disc-averaged induction
@@ -278,8 +278,8 @@ pub struct AeroFile {
     /// (OpenFAST r-test @ 779b704303e1c840a4e441bf83cd0758675148a2,
     /// `glue-codes/openfast/5MW_OC3Spar_DLL_WTurb_WavesIrr/NRELOffshrBsline5MW_OC3Hywind_AeroDyn15.dat`:
     /// "1 TwrPotent ... {0=none, 1=baseline potential flow, 2=potential flow with Bak
-    /// correction}"); off by default for now, so that the verified numbers stay.
-    #[serde(default)]
+    /// correction}"), so on by default.
+    #[serde(default = "AeroFile::on")]
     pub tower_potential: bool,
     /// Powles' downwind tower shadow in the blade elements' inflow (AeroDyn 15
     /// `TwrShadow = 1`). The same OC3 deck has `TwrShadow = 0` ("0 TwrShadow ... {0=none,
@@ -293,6 +293,11 @@ pub struct AeroFile {
 }
 
 impl AeroFile {
+    /// An option the OC3 deck switches on.
+    fn on() -> bool {
+        true
+    }
+
     /// AeroDyn 15's OC3 `TwrCd`.
     fn default_tower_drag_coefficient() -> f64 {
         1.0
@@ -304,10 +309,10 @@ impl Default for AeroFile {
         Self {
             drag_in_axial_induction: false,
             drag_in_tangential_induction: false,
-            skewed_wake: false,
+            skewed_wake: Self::on(),
             dynamic_inflow: false,
             unsteady_airfoil: false,
-            tower_potential: false,
+            tower_potential: Self::on(),
             tower_shadow: false,
             tower_drag_coefficient: Self::default_tower_drag_coefficient(),
         }
