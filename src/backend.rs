@@ -56,20 +56,25 @@ pub struct Opened {
 }
 
 /// Opens the runner of `choice` for `scenario`: `gpu` fails with the adapter's error or the
-/// scenario's reason the GPU cannot run it (the flexible blades; every aerodynamic option
-/// and full wind fields run on both), `auto` falls back to the CPU and names the reason.
+/// scenario's reason the GPU cannot run it (the flexible blades, the held platform; every
+/// aerodynamic option and full wind fields run on both), `auto` falls back to the CPU and names the reason.
 pub fn open(choice: &Choice, scenario: &Scenario) -> Result<Opened, GpuError> {
     let threads = rayon::current_num_threads();
     let cpu = |why: String| Opened {
         runner: Box::new(CpuRunner),
         description: format!("{why}running on the CPU with {threads} threads"),
     };
-    let refusal = scenario.blades.is_some().then(|| {
-        String::from(
+    let refusal = scenario
+        .blades
+        .is_some()
+        .then_some(
             "model.dofs.flap1, model.dofs.flap2 and model.dofs.edge1 (the flexible blades) \
              run on the CPU only (the GPU has no blade DOFs yet)",
         )
-    });
+        .or(scenario
+            .platform_held
+            .then_some("model.dofs.platform = false (the held platform) runs on the CPU only"))
+        .map(String::from);
     match (choice.backend, refusal) {
         (Backend::Cpu, _) => Ok(cpu("backend cpu: ".into())),
         (Backend::Gpu, Some(why)) => Err(GpuError::Model(why)),

@@ -1,5 +1,6 @@
 //! `fowt modes`: the six natural periods and damping ratios (free decays) beside the
-//! linearised frequencies.
+//! linearised frequencies, and with the flexible DOFs the coupled model's structural modes
+//! (none of the platform's when it is held).
 
 use super::{Format, ScenarioArgs};
 use crate::cpu::modes::{modes, system_modes};
@@ -12,10 +13,14 @@ const AMPLITUDES: [f64; 6] = [5.0, 5.0, 2.0, 0.0872665, 0.0872665, 0.0872665];
 /// Runs `fowt modes`.
 pub fn run(a: &ScenarioArgs) -> Result<(), Box<dyn std::error::Error>> {
     let s = a.load()?;
-    let modes = modes(&s, &AMPLITUDES)?;
-    // With a flexible tower or blades, the coupled model's undamped modes too (platform,
-    // tower and blades).
-    let system = if s.tower.is_some() || s.blades.is_some() {
+    // A held platform (the land-based turbine) has no rigid-body modes to decay.
+    let modes = if s.platform_held {
+        Vec::new()
+    } else {
+        modes(&s, &AMPLITUDES)?
+    };
+    // With a flexible tower, blades or drivetrain, the coupled model's undamped modes too.
+    let system = if s.tower.is_some() || s.blades.is_some() || s.torsion.is_some() {
         system_modes(&s)?
     } else {
         Vec::new()
@@ -33,16 +38,21 @@ pub fn run(a: &ScenarioArgs) -> Result<(), Box<dyn std::error::Error>> {
                 .collect();
             let system: Vec<_> = system
                 .iter()
-                .map(|m| json!({"coordinate": m.coordinate, "frequency_hz": m.frequency_hz}))
+                .map(|m| {
+                    json!({"coordinate": m.coordinate, "name": m.name,
+                                "frequency_hz": m.frequency_hz})
+                })
                 .collect();
             let out = json!({"modes": rows, "system_modes": system});
             println!("{}", serde_json::to_string_pretty(&out)?);
         }
         Format::Table => {
-            println!(
-                "{:<6} {:>14} {:>14} {:>12} {:>10}",
-                "dof", "decay f (Hz)", "period (s)", "linear f (Hz)", "damping"
-            );
+            if !modes.is_empty() {
+                println!(
+                    "{:<6} {:>14} {:>14} {:>12} {:>10}",
+                    "dof", "decay f (Hz)", "period (s)", "linear f (Hz)", "damping"
+                );
+            }
             for m in &modes {
                 let (f, t, z) = m.decay.map_or((f64::NAN, f64::NAN, f64::NAN), |d| {
                     (d.frequency_hz, d.period_s, d.damping_ratio)
@@ -54,9 +64,12 @@ pub fn run(a: &ScenarioArgs) -> Result<(), Box<dyn std::error::Error>> {
             }
             if !system.is_empty() {
                 println!("\ncoupled model with its flexible DOFs (undamped, linearised)");
-                println!("{:<10} {:>14}", "mode of", "f (Hz)");
+                println!("{:<26} {:<10} {:>10}", "mode", "largest", "f (Hz)");
                 for m in &system {
-                    println!("{:<10} {:>14.5}", m.coordinate, m.frequency_hz);
+                    println!(
+                        "{:<26} {:<10} {:>10.5}",
+                        m.name, m.coordinate, m.frequency_hz
+                    );
                 }
             }
         }

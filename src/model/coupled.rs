@@ -35,6 +35,11 @@
 //! the shaft; the platform keeps the spin-up moment of the shaft's own equation, as the
 //! rigid model does). With the blade DOFs off the evaluation is today's, bit for bit.
 //!
+//! With `[model.dofs] platform = false` the platform is held at rest (a land-based turbine's
+//! clamped tower base): its six rows of the solve are the identity's with zero loads
+//! ([`hold_platform`]), so its state stays at rest; its hydrodynamic and mooring loads are
+//! still evaluated but act on nothing.
+//!
 //! With dynamic inflow ([`crate::model::dynamic_inflow`], `model.aero.dynamic_inflow`) the
 //! state carries each blade element's four filter states from [`INFLOW`] on: the BEM's loads
 //! use them ([`bem::rotor_loads_with_states`]) and their derivative is Øye's filter of the
@@ -215,6 +220,8 @@ pub struct System {
     pub torsion: Option<Torsion>,
     /// The flexible blades, `None` for rigid ones.
     pub blades: Option<FlexibleBlades>,
+    /// The platform's six DOFs held at rest ([`hold_platform`]).
+    pub platform_held: bool,
 }
 
 impl System {
@@ -235,14 +242,17 @@ impl System {
             tower: s.tower.clone(),
             torsion: s.torsion,
             blades: s.blades.clone(),
+            platform_held: s.platform_held,
         }
     }
 
-    /// The state a run starts from: the scenario's initial platform offset at rest, rotor
-    /// at its initial speed and azimuth 0.
+    /// The state a run starts from: the scenario's initial platform offset (none when the
+    /// platform is held) at rest, rotor at its initial speed and azimuth 0.
     pub fn initial_state(s: &Scenario) -> State {
         let mut x = [0.0; STATE_LEN];
-        x[..6].copy_from_slice(&s.initial.platform);
+        if !s.platform_held {
+            x[..6].copy_from_slice(&s.initial.platform);
+        }
         x[ROTOR_SPEED] = s.initial.rotor_speed;
         x
     }
@@ -492,6 +502,7 @@ pub fn derivative(
     loads.force -= inertial.force;
     loads.moment -= inertial.moment + gyroscopic + shaft * spin_up;
     let mass = sys.structure.mass_matrix(r) + hydro.added_mass;
+    let held = sys.platform_held;
     let mut blade_acceleration = [0.0; BLADE_COORDINATES];
     let mut blade_forces = [0.0; BLADE_COORDINATES];
     let (acceleration, angular_acceleration, tower_acceleration) = match (&sys.tower, &sys.blades) {
@@ -525,7 +536,7 @@ pub fn derivative(
             let spin = (!inputs.rotor_locked).then_some((inertia, inertia * rotor_acceleration));
             let system = (tower.as_ref(), blades, &terms);
             let (a, alpha, tower_acceleration, blades_acceleration, spin_up) =
-                blade_accelerations(system, &mass, r, &loads, &tower_forces, spin)
+                blade_accelerations(system, &mass, r, &loads, &tower_forces, spin, held)
                     .ok_or(Failure::Singular)?;
             blade_acceleration = blades_acceleration;
             if let Some(spin_up) = spin_up {
@@ -534,6 +545,7 @@ pub fn derivative(
             blade_forces = terms.forces;
             (a, alpha, tower_acceleration)
         }
+        (None, None) if held => (Vec3::zeros(), Vec3::zeros(), [0.0; TOWER_MODES]),
         (None, None) => {
             let (a, alpha) = rigid_body::accelerations(&mass, &loads).ok_or(Failure::Singular)?;
             (a, alpha, [0.0; TOWER_MODES])
@@ -545,7 +557,8 @@ pub fn derivative(
                 tower.generalised_forces(&ws.rotor.wrench, &shaft_moment, pose, &omega, g, &q);
             let restoring = tower.restoring(&q, &rate);
             let forces: [f64; TOWER_MODES] = std::array::from_fn(|a| modal[a] + restoring[a]);
-            flexible_accelerations(tower, &mass, r, &loads, &forces).ok_or(Failure::Singular)?
+            flexible_accelerations(tower, &mass, r, &loads, &forces, held)
+                .ok_or(Failure::Singular)?
         }
     };
     ws.last = Evaluation {
@@ -752,28 +765,49 @@ pub fn settle_structure(
 
 /// Solves the platform's six equations and the tower's four together,
 /// `[M₆ C; Cᵀ M_q] [a; α; q̈] = [F; M; Q]` with C the coupling of
-/// [`FlexibleTower::coupling`] (module docs of [`crate::model::structure::tower`]).
+/// [`FlexibleTower::coupling`] (module docs of [`crate::model::structure::tower`]); with
+/// `held` the platform's rows are [`hold_platform`]'s.
 fn flexible_accelerations(
     tower: &FlexibleTower,
     platform_mass: &nalgebra::Matrix6<f64>,
     rotation: &crate::model::frame::Mat3,
     loads: &crate::model::frame::Wrench,
     modal: &[f64; TOWER_MODES],
+    held: bool,
 ) -> Option<(Vec3, Vec3, [f64; TOWER_MODES])> {
     let mut mass = nalgebra::SMatrix::<f64, SYSTEM_DOFS, SYSTEM_DOFS>::zeros();
     mass.fixed_view_mut::<6, 6>(0, 0).copy_from(platform_mass);
     put_tower_block(&mut mass, tower, rotation);
     let f = loads.to_array();
-    let rhs =
+    let mut rhs =
         nalgebra::SVector::<f64, SYSTEM_DOFS>::from_fn(
             |i, _| if i < 6 { f[i] } else { modal[i - 6] },
         );
+    if held {
+        hold_platform(&mut mass, &mut rhs);
+    }
     let x = mass.cholesky()?.solve(&rhs);
     Some((
         Vec3::new(x[0], x[1], x[2]),
         Vec3::new(x[3], x[4], x[5]),
         std::array::from_fn(|a| x[6 + a]),
     ))
+}
+
+/// Holds the platform (`[model.dofs] platform = false`, ElastoDyn's PtfmSgDOF … PtfmYDOF
+/// off): its six rows and columns of `mass` become the identity's and its loads zero, so the
+/// solve gives `a = α = 0` and the other DOFs move on a clamped base (the columns multiply
+/// the zero accelerations, so clearing them only keeps the matrix symmetric for Cholesky).
+fn hold_platform<const N: usize>(
+    mass: &mut nalgebra::SMatrix<f64, N, N>,
+    rhs: &mut nalgebra::SVector<f64, N>,
+) {
+    for i in 0..6 {
+        mass.row_mut(i).fill(0.0);
+        mass.column_mut(i).fill(0.0);
+        mass[(i, i)] = 1.0;
+        rhs[i] = 0.0;
+    }
 }
 
 /// Writes the tower's rows and columns (6..10: its coupling with the platform and its
@@ -976,7 +1010,8 @@ type Accelerations = (
 
 /// Solves the platform's six equations, the tower's four, the blades' nine and, with `spin`
 /// (`(J, J Ω̇)` of the shaft's equation without the blades, `None` with the rotor locked),
-/// the rotor's spin together: [`flexible_mass`] bordered by the row `[0 … G … J]`.
+/// the rotor's spin together: [`flexible_mass`] bordered by the row `[0 … G … J]`; with
+/// `held` the platform's rows are [`hold_platform`]'s.
 fn blade_accelerations(
     (tower, blades, terms): (Option<&FlexibleTower>, &FlexibleBlades, &BladeTerms),
     platform_mass: &nalgebra::Matrix6<f64>,
@@ -984,6 +1019,7 @@ fn blade_accelerations(
     loads: &crate::model::frame::Wrench,
     tower_forces: &[f64; TOWER_MODES],
     spin: Option<(f64, f64)>,
+    held: bool,
 ) -> Option<Accelerations> {
     let moments = (terms.first, terms.angular);
     let inner = flexible_mass((tower, blades, &moments), platform_mass, rotation);
@@ -1002,12 +1038,15 @@ fn blade_accelerations(
         }
     }
     let f = loads.to_array();
-    let rhs = nalgebra::SVector::<f64, SPIN_DOFS>::from_fn(|i, _| match i {
+    let mut rhs = nalgebra::SVector::<f64, SPIN_DOFS>::from_fn(|i, _| match i {
         0..6 => f[i],
         6..SYSTEM_DOFS => tower_forces[i - 6],
         FLEXIBLE_DOFS => torque,
         _ => terms.forces[i - SYSTEM_DOFS],
     });
+    if held {
+        hold_platform(&mut mass, &mut rhs);
+    }
     let x = mass.cholesky()?.solve(&rhs);
     Some((
         Vec3::new(x[0], x[1], x[2]),

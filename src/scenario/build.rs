@@ -156,6 +156,9 @@ pub struct Scenario {
     pub blades: Option<FlexibleBlades>,
     /// The drivetrain's torsion of `[model.dofs] drivetrain`; `None` for a rigid shaft.
     pub torsion: Option<Torsion>,
+    /// `[model.dofs] platform = false`: the platform's six DOFs held at rest (a land-based
+    /// turbine's clamped tower base).
+    pub platform_held: bool,
     /// The ensemble study of the `[ensemble]` section, if any.
     pub study: Option<Study>,
     /// The merged, overridden TOML tree (stored with outputs so a run can be repeated).
@@ -230,6 +233,7 @@ pub fn build(
         tower,
         blades,
         torsion,
+        platform_held: !f.model.dofs.platform,
         spar: data::spar(&c, &f.platform.geometry, &environment)?,
         morison: data::morison(&c, &f.platform.hydrodynamics)?,
         additional_loads: data::additional_loads(&c, &f.platform.additional_loads)?,

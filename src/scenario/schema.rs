@@ -201,6 +201,10 @@ pub struct ModelFile {
     /// `[model.dofs]`: the flexible structure's DOFs; absent, all off (the rigid model).
     #[serde(default)]
     pub dofs: DofsFile,
+    /// Which tower of the structure file stands on the platform, overriding the turbine
+    /// file's `[structure] tower` (`"tower_onshore"` for the land-based turbine).
+    #[serde(default)]
+    pub tower: Option<String>,
 }
 
 /// `[model.dofs]`: which flexible-structure DOFs the coupled model carries (ElastoDyn's
@@ -208,9 +212,13 @@ pub struct ModelFile {
 /// verified numbers are the rigid model's (the tower and the drivetrain run on the CPU and the
 /// GPU; the blades' flap 1, flap 2 and edge 1, each switch for all blades, on the CPU only:
 /// `backend = "gpu"` refuses them and `auto` runs the CPU).
-#[derive(Debug, Clone, Default, Deserialize)]
+#[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DofsFile {
+    /// The platform's six DOFs (ElastoDyn's PtfmSgDOF … PtfmYDOF, switched together); off,
+    /// the tower base is held at its undisplaced position, as a land-based turbine's.
+    #[serde(default = "DofsFile::default_platform")]
+    pub platform: bool,
     /// Tower fore-aft mode 1 (TwFADOF1).
     #[serde(default)]
     pub tower_fa1: bool,
@@ -235,6 +243,28 @@ pub struct DofsFile {
     /// Drivetrain torsion (DrTrDOF).
     #[serde(default)]
     pub drivetrain: bool,
+}
+
+impl DofsFile {
+    fn default_platform() -> bool {
+        true
+    }
+}
+
+impl Default for DofsFile {
+    fn default() -> Self {
+        Self {
+            platform: Self::default_platform(),
+            tower_fa1: false,
+            tower_fa2: false,
+            tower_ss1: false,
+            tower_ss2: false,
+            flap1: false,
+            flap2: false,
+            edge1: false,
+            drivetrain: false,
+        }
+    }
 }
 
 /// `[model.aero]`: the BEM options of AeroDyn 15's "Blade-Element/Momentum Theory Options".

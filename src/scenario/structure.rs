@@ -89,12 +89,17 @@ pub(super) fn flexible_tower(
         .structure
         .as_ref()
         .expect("structure_file checked it");
-    let tower = match named.tower.as_str() {
+    let name = f.model.tower.as_ref().unwrap_or(&named.tower);
+    let tower = match name.as_str() {
         "tower_oc3" => file.tower_oc3,
         "tower_onshore" => file.tower_onshore,
         other => {
+            let field = match f.model.tower {
+                Some(_) => "model.tower",
+                None => "turbine.structure.tower",
+            };
             return c.fail(
-                "turbine.structure.tower",
+                field,
                 format!("`{other}`: must be \"tower_oc3\" or \"tower_onshore\""),
             );
         }
@@ -104,7 +109,7 @@ pub(super) fn flexible_tower(
     if (tower.top_m - top_z).abs() > 1e-3 {
         return Err(ScenarioError::field(
             &path,
-            format!("{}.top_m", named.tower),
+            format!("{name}.top_m"),
             format!(
                 "{} m differs from the turbine's rotor.tower_top_height_m = {top_z} m",
                 tower.top_m
