@@ -201,3 +201,31 @@ fn fowt_modes_prints_the_onshore_structural_modes() {
         assert!(f > 0.2 && f < 4.0, "{name}: {f} Hz");
     }
 }
+
+#[test]
+fn the_gpu_refuses_the_held_platform_and_a_bad_tower_is_named() {
+    use fowt::backend::{self, Backend, Choice};
+    let gpu = Choice {
+        backend: Backend::Gpu,
+        ..Choice::default()
+    };
+    // Without the blade DOFs, which the GPU refuses first.
+    let rigid_blades: Vec<String> = ["flap1", "flap2", "edge1"]
+        .iter()
+        .map(|d| format!("model.dofs.{d}=false"))
+        .collect();
+    let s = scenario::load(&scenario_path(), &rigid_blades).expect("loads");
+    let refused = backend::open(&gpu, &s).err().expect("gpu refuses");
+    assert!(
+        refused.to_string().contains("model.dofs.platform"),
+        "{refused}"
+    );
+    let bad = scenario::load(&scenario_path(), &["model.tower=tower_x".to_string()])
+        .err()
+        .expect("an unknown tower is refused")
+        .to_string();
+    assert!(
+        bad.contains("model.tower") && bad.contains("tower_x"),
+        "{bad}"
+    );
+}
