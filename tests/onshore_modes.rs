@@ -221,8 +221,7 @@ fn the_gpu_refuses_the_held_platform_and_a_bad_tower_is_named() {
         "{refused}"
     );
     let bad = scenario::load(&scenario_path(), &["model.tower=tower_x".to_string()])
-        .err()
-        .expect("an unknown tower is refused")
+        .expect_err("an unknown tower is refused")
         .to_string();
     assert!(
         bad.contains("model.tower") && bad.contains("tower_x"),
