@@ -49,18 +49,9 @@ const TABLE_9_1: [(&str, f64); 13] = [
 /// Issue #13's tolerance for every mode: the coupled model has ElastoDyn's assumed-mode
 /// shapes and node counts, Table 9-1's own FAST–ADAMS spread reaches 3.1 % (flap 2
 /// collective) and more for the asymmetric flap 2 pair, so a larger error would be a coupling
-/// the model lacks.
+/// the model lacks — as tower SS1 showed at +3.08 % before the rotor's spin saw the tower
+/// top's turn about the shaft (src/model/coupled.rs `blade_accelerations`).
 const TOLERANCE: f64 = 0.03;
-
-/// Tower SS1's bound, above [`TOLERANCE`], for a coupling the model does lack: the coupled
-/// model leaves the rotor's polar inertia (≈ 3.9e7 kg·m²) off the tower top's rotation
-/// about the shaft (src/model/structure/tower.rs: "about the shaft the rotor turns freely on
-/// its own DOF"), which the separate linear model (src/model/structure/system.rs, the blade
-/// points turning with the tower top and the drivetrain) keeps and which puts SS1 0.63 %
-/// from the table there. Measured here +3.08 %; the missing term raises SS1 only (the
-/// side-to-side top rotation is about the shaft, the fore-aft one normal to it), so it is
-/// also checked to lie above the table value. Issue #13's 3 % is not met for SS1.
-const SS1_TOLERANCE: f64 = 0.035;
 
 /// The first mode called `name`.
 fn named<'a>(modes: &'a [SystemMode], name: &str) -> &'a SystemMode {
@@ -103,7 +94,6 @@ fn onshore_modes_of_the_coupled_model_match_table_9_1() {
     let linear = system::natural_modes(&system::linearise(&linear, 0.0, 9.80665))
         .expect("positive-definite mass matrix");
     let mut worst = Worst::new("coupled model's linearised modes vs Table 9-1");
-    let mut ss1 = f64::NAN;
     for (name, fast) in TABLE_9_1 {
         let f = check::finite(name, "frequency", named(&modes, name).frequency_hz);
         println!(
@@ -111,19 +101,9 @@ fn onshore_modes_of_the_coupled_model_match_table_9_1() {
             linear_model_beside(&linear, name, f),
             100.0 * (f - fast) / fast
         );
-        if name == "tower SS1" {
-            ss1 = f;
-        } else {
-            worst.compare(f, fast, fast, name);
-        }
+        worst.compare(f, fast, fast, name);
     }
     worst.assert_within(TOLERANCE);
-    let ss1_error = (ss1 - 0.3120) / 0.3120;
-    assert!(
-        ss1_error > 0.0 && ss1_error <= SS1_TOLERANCE,
-        "tower SS1 {ss1} Hz: {:+.2} % from Table 9-1",
-        100.0 * ss1_error
-    );
 }
 
 #[test]

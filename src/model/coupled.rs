@@ -33,7 +33,9 @@
 //! equations, the tower's four, the blades' nine and the rotor's spin are solved together,
 //! one 20 × 20 mass matrix per evaluation (the spin's row carries the edge modes' inertia on
 //! the shaft; the platform keeps the spin-up moment of the shaft's own equation, as the
-//! rigid model does). With the blade DOFs off the evaluation is today's, bit for bit.
+//! rigid model does; with the tower flexible too the spin and the edges act on the spin
+//! relative to the nacelle plus the tower top's turn about the shaft, see
+//! [`blade_accelerations`]). With the blade DOFs off the evaluation is today's, bit for bit.
 //!
 //! With `[model.dofs] platform = false` the platform is held at rest (a land-based turbine's
 //! clamped tower base): its six rows of the solve are the identity's with zero loads
@@ -1010,8 +1012,9 @@ type Accelerations = (
 
 /// Solves the platform's six equations, the tower's four, the blades' nine and, with `spin`
 /// (`(J, J Ω̇)` of the shaft's equation without the blades, `None` with the rotor locked),
-/// the rotor's spin together: [`flexible_mass`] bordered by the row `[0 … G … J]`; with
-/// `held` the platform's rows are [`hold_platform`]'s.
+/// the rotor's spin together: [`flexible_mass`] bordered by the row `[0 … G … J]`, with the
+/// tower top's turn about the shaft in the spin's and the blades' rows when both the tower
+/// and the spin are there; with `held` the platform's rows are [`hold_platform`]'s.
 fn blade_accelerations(
     (tower, blades, terms): (Option<&FlexibleTower>, &FlexibleBlades, &BladeTerms),
     platform_mass: &nalgebra::Matrix6<f64>,
@@ -1037,6 +1040,32 @@ fn blade_accelerations(
             }
         }
     }
+    // The rotor's spin Ω is relative to the nacelle, which the tower top turns about the
+    // shaft d at `w_a q̇_a` (`w_a = d·ω_a`): the spin's and the edges' inertia act on the
+    // absolute `Ω̇ + w_a q̈_a`, in the spin row `J (Ω̇ + w q̈) + G q̈_b` and in each blade row
+    // `G_m (Ω̇ + w q̈)`. The Lagrangian's tower rows would gain the symmetric
+    // `w_a (J (Ω̇ + w q̈) + G q̈_b)`, which the spin row equates to the shaft's torque: the
+    // tower keeps that torque's reaction as a load instead (`m_shaft` of tower.rs), so these
+    // rows alone carry the coupling and the matrix, no longer symmetric, is solved by LU.
+    // Without it the rotor's polar inertia (3.9e7 kg·m² on the NREL 5 MW) never follows the
+    // tower top's roll, and the onshore tower SS1 is 3.1 % above TP-500-38060 Table 9-1
+    // (tests/onshore_modes.rs).
+    let tower_spin = match (spin, tower) {
+        (Some(_), Some(tower)) => Some(tower),
+        _ => None,
+    };
+    if let Some(tower) = tower_spin {
+        for a in 0..TOWER_MODES {
+            let w = blades.shaft.dot(&tower.top_rotation[a]);
+            mass[(FLEXIBLE_DOFS, 6 + a)] = inertia * w;
+            for k in 0..blades.num_blades {
+                for m in 0..BLADE_MODES {
+                    let c = SYSTEM_DOFS + BLADE_MODES * k + m;
+                    mass[(c, 6 + a)] += terms.spin[k][m] * w;
+                }
+            }
+        }
+    }
     let f = loads.to_array();
     let mut rhs = nalgebra::SVector::<f64, SPIN_DOFS>::from_fn(|i, _| match i {
         0..6 => f[i],
@@ -1047,7 +1076,10 @@ fn blade_accelerations(
     if held {
         hold_platform(&mut mass, &mut rhs);
     }
-    let x = mass.cholesky()?.solve(&rhs);
+    let x = match tower_spin {
+        Some(_) => mass.lu().solve(&rhs)?,
+        None => mass.cholesky()?.solve(&rhs),
+    };
     Some((
         Vec3::new(x[0], x[1], x[2]),
         Vec3::new(x[3], x[4], x[5]),
