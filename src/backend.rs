@@ -57,7 +57,8 @@ pub struct Opened {
 
 /// Opens the runner of `choice` for `scenario`: `gpu` fails with the adapter's error or the
 /// scenario's reason the GPU cannot run it (the flexible blades, the held platform; every
-/// aerodynamic option and full wind fields run on both), `auto` falls back to the CPU and names the reason.
+/// aerodynamic option and full wind fields run on both), `auto` falls back to the CPU and
+/// names the reason.
 pub fn open(choice: &Choice, scenario: &Scenario) -> Result<Opened, GpuError> {
     let threads = rayon::current_num_threads();
     let cpu = |why: String| Opened {
