@@ -1049,7 +1049,9 @@ fn blade_accelerations(
     // rows alone carry the coupling and the matrix, no longer symmetric, is solved by LU.
     // Without it the rotor's polar inertia (3.9e7 kg·m² on the NREL 5 MW) never follows the
     // tower top's roll, and the onshore tower SS1 is 3.1 % above TP-500-38060 Table 9-1
-    // (tests/onshore_modes.rs).
+    // (tests/onshore_modes.rs). Still left out: with the rotor locked (no spin row) the
+    // parked rotor's polar inertia about the shaft does not follow the tower top, nor does
+    // the spin see it in the tower-only solve ([`flexible_accelerations`], the GPU's too).
     let tower_spin = match (spin, tower) {
         (Some(_), Some(tower)) => Some(tower),
         _ => None,
