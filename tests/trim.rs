@@ -61,12 +61,18 @@ fn start_deviation(r: &Record, name: &str, seconds: f64, mean: f64) -> f64 {
 /// from the trim, surge, platform pitch and rotor speed stay within 2 % of their mean over the
 /// last 200 s, and the trim is within 1 % of that settled mean. The three quantities are far
 /// from zero at these winds (surge > 10 m, pitch > 2°, > 9 rpm: asserted), so relative
-/// bounds are meaningful; a NaN fails every comparison.
-fn check_trimmed_start(wind: f64) {
+/// bounds are meaningful; a NaN fails every comparison. `extra` are further overrides.
+fn check_trimmed_start(wind: f64, extra: &[&str]) {
     let wind_set = format!("wind.speed={wind}");
-    let s = default(&[&wind_set, "simulation.duration=600"]);
+    let s = default(&[&[wind_set.as_str(), "simulation.duration=600"], extra].concat());
     let p = trimmed(&s);
-    let out = cpu::run(&started_at(&s, &p), &RunOptions::default());
+    // With flexible DOFs the start settles the structure after the trim, so the operating
+    // point's rest state is not the start and the scenario runs in its own trim mode.
+    let start = match extra {
+        [] => started_at(&s, &p),
+        _ => s.clone(),
+    };
+    let out = cpu::run(&start, &RunOptions::default());
     assert_eq!(out.status, Status::Ok);
     let r = &out.record;
     let cases = [
@@ -95,17 +101,31 @@ fn check_trimmed_start(wind: f64) {
 
 #[test]
 fn trimmed_start_at_8_ms_is_steady() {
-    check_trimmed_start(8.0);
+    check_trimmed_start(8.0, &[]);
 }
 
 #[test]
 fn trimmed_start_at_rated_wind_is_steady() {
-    check_trimmed_start(11.4);
+    check_trimmed_start(11.4, &[]);
 }
 
 #[test]
 fn trimmed_start_at_18_ms_is_steady() {
-    check_trimmed_start(18.0);
+    check_trimmed_start(18.0, &[]);
+}
+
+/// The same with the blades' flap 1, flap 2 and edge 1 (`[model.dofs]`): the trim balances the
+/// torque of the blades deflected statically under its loads, ≈ 6 m at the tip, which take
+/// ≈ 0.3 % of the power at rated; balanced on the undeflected rotor the run started 0.6° into
+/// pitch control and the rotor fell to 11.3 rpm within 15 s (5 % off the settled speed).
+#[test]
+fn trimmed_start_with_the_blade_dofs_is_steady() {
+    let blades = [
+        "model.dofs.flap1=true",
+        "model.dofs.flap2=true",
+        "model.dofs.edge1=true",
+    ];
+    check_trimmed_start(11.4, &blades);
 }
 
 #[test]

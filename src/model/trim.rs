@@ -369,10 +369,17 @@ impl<'a> Trim<'a> {
         let (mut mean, mut thrust, mut torque) = ([0.0; STATE_LEN], 0.0, 0.0);
         let azimuths = azimuths(&self.sys.rotor);
         let share = 1.0 / azimuths as f64;
+        let loads = |source| TrimError::Loads { dofs: *q, source };
         for k in 0..azimuths {
             x[AZIMUTH] = passage * k as f64 * share;
-            let dx = coupled::derivative(&self.sys, &inputs, 0.0, &x, &mut self.ws)
-                .map_err(|source| TrimError::Loads { dofs: *q, source })?;
+            // Flexible blades bend ≈ 5 m at rated, which takes ≈ 3 % of the torque: the
+            // balance is the deflected rotor's, as the run starts from it.
+            let at = match self.sys.blades {
+                Some(_) => coupled::settle_structure(&self.sys, &inputs, 0.0, &x).map_err(loads)?,
+                None => x,
+            };
+            let dx =
+                coupled::derivative(&self.sys, &inputs, 0.0, &at, &mut self.ws).map_err(loads)?;
             for (m, d) in mean.iter_mut().zip(dx) {
                 *m += share * d;
             }
@@ -382,9 +389,19 @@ impl<'a> Trim<'a> {
         Ok((mean, thrust, torque))
     }
 
-    /// Rotor acceleration at rest at `q` (the sign of the torque balance), rad/s².
+    /// Rotor acceleration at rest at `q` (the sign of the torque balance), rad/s²: the steady
+    /// shaft's `(Q_aero − N T_gen) / J_shaft` with the passage-mean aerodynamic torque. Not the
+    /// evaluation's Ω̇: with the flexible blades the spin is solved with the blades' modes, and
+    /// blades at rest undeflected accelerate, whose reaction on the shaft has no place in a
+    /// steady state (it put the trimmed rotor at 7.1 rpm at 11.4 m/s).
     fn spin_up(&mut self, q: &[f64; 6], speed: f64, pitch: f64) -> Result<f64, TrimError> {
-        Ok(self.derivative(q, speed, pitch)?.0[ROTOR_SPEED])
+        let (_, _, torque) = self.derivative(q, speed, pitch)?;
+        let d = &self.sys.drivetrain;
+        let generator = self
+            .s
+            .controller
+            .torque_demand(&self.law, d.gearbox_ratio * speed, pitch);
+        Ok((torque - d.gearbox_ratio * generator) / d.spin_inertia())
     }
 
     /// The controller's steady state with the platform at `q` (module docs), warm-started
