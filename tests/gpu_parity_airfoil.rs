@@ -3,7 +3,7 @@
 //! with the CPU reference (src/model/unsteady_airfoil.rs, f64), in both decompositions: the
 //! HGM states themselves after one step (alone and with dynamic inflow on, whose filter's
 //! states precede them on the device), then 20 s of two realisations of the OC3 turbine
-//! trimmed at rated wind (the states start settled, uploaded from the trim) in IEC class B
+//! trimmed at 16 m/s (the states start settled, uploaded from the trim) in IEC class B
 //! turbulence, whose gusts move each element's α faster than the states follow (issue 16,
 //! "CPU–GPU parity on lavapipe for every new state and option").
 //!
@@ -27,11 +27,23 @@ use fowt::scenario::Scenario;
 const REALISATIONS: u64 = 2;
 
 /// [`rated_turbulence`] for 20 s at dt = 0.025 s (the option refuses dt > 0.0368 s:
-/// tests/unsteady_airfoil.rs), with `extra` overrides.
+/// tests/unsteady_airfoil.rs), with `extra` overrides, at 16 m/s, inside region 3: at rated wind the pitch hovers about the controller's 1°
+/// switch to constant torque, a discontinuity that the two runners can take a step apart
+/// (seed 1797891933904608158: the GPU's torque ramp one step ahead at 16.5 s, RotTorq off by
+/// 2.9e-2 of its range, GenTq by 0.375 kN·m = one step of the 15 kN·m/s rate limit), which
+/// tests the controller, not the unsteady airfoil. Turbulence still swings α by degrees.
 fn load_case(seed: u64, extra: &[&str]) -> Scenario {
     rated_turbulence(
         seed,
-        &[&["simulation.duration=20", "simulation.dt=0.025"], extra].concat(),
+        &[
+            &[
+                "simulation.duration=20",
+                "simulation.dt=0.025",
+                "wind.speed=16",
+            ],
+            extra,
+        ]
+        .concat(),
     )
 }
 
@@ -40,13 +52,14 @@ const UNSTEADY: &str = "model.aero.unsteady_airfoil=true";
 
 /// Bound on the GPU's difference from the CPU, of the channel's range over the realisation:
 /// the bound of tests/gpu_parity_step.rs's trajectories (f32 rounding carried through the
-/// coupled state), as tests/gpu_parity_inflow.rs. Measured (seeds 7, 11, 12345): ≤ 2.2e-4
-/// (BldPitch1, the controller's gain on the speed error), ≤ 1.9e-4 (RotTorq), ≤ 7.3e-5 for
-/// the others, the same in both decompositions.
+/// coupled state), as tests/gpu_parity_inflow.rs. Measured at 16 m/s (seeds 7, 12345,
+/// 1797891933904608158): ≤ 2.3e-5 (RtAeroFxh), ≤ 1.6e-5 (BldPitch1), ≤ 1.8e-5 (RotTorq), the
+/// same in both decompositions (at rated wind, before the switch to 16 m/s: ≤ 2.2e-4).
 const PARITY: f64 = 1e-3;
 /// How far above the parity bound the unsteady airfoil's own effect must lie on at least
 /// one channel: a GPU that ignored the HGM states (static polars) would sit at the effect's
-/// distance from the CPU. Measured: 0.18 to 0.38 of the range on the largest channel (from
+/// distance from the CPU. Measured at 16 m/s: 0.21 to 0.55 of the range on the largest
+/// channel, RotTorq (from
 /// the first sample on: the states start settled at the trim's mean wind and lag the
 /// turbulent wind's α at t = 0).
 const EFFECT_MARGIN: f64 = 10.0;
