@@ -26,18 +26,25 @@ use fowt::scenario::Scenario;
 /// Realisations per run.
 const REALISATIONS: u64 = 2;
 
-/// [`rated_turbulence`] for 30 s, with `extra` overrides.
+/// [`rated_turbulence`] for 30 s at 16 m/s, inside region 3 (at rated wind the pitch crosses
+/// the controller's 1° switch to constant torque, which the runners can take a step apart:
+/// tests/gpu_parity_airfoil.rs `load_case`), with `extra` overrides.
 fn load_case(seed: u64, extra: &[&str]) -> Scenario {
-    rated_turbulence(seed, &[&["simulation.duration=30"], extra].concat())
+    rated_turbulence(
+        seed,
+        &[&["simulation.duration=30", "wind.speed=16"], extra].concat(),
+    )
 }
 
 /// Bound on the GPU's difference from the CPU, of the channel's range over the realisation:
 /// the bound of tests/gpu_parity_step.rs's trajectories (f32 rounding carried through the
-/// coupled state). Measured (seed 7): 1.3e-4 (BldPitch1, the controller's gain on the speed
-/// error), 6.1e-5 (RotTorq), ≤ 4.2e-5 for the others, the same in both decompositions.
+/// coupled state). Measured at 16 m/s (seeds 7, 11, 1797891933904608158): ≤ 1.7e-5
+/// (RootMyb1), ≤ 1.1e-5 (BldPitch1), ≤ 7.1e-6 for the others, the same in both
+/// decompositions (at rated wind, before the switch: 1.3e-4, BldPitch1).
 const PARITY: f64 = 1e-3;
-/// How far above the parity bound the filter's own effect must lie: measured 0.16 to 0.71
-/// of the range (the dynamic run's loads leave the quasi-steady run's within seconds).
+/// How far above the parity bound the filter's own effect must lie: measured at 16 m/s 0.11
+/// to 0.16 of the range on the largest channel (the dynamic run's loads leave the
+/// quasi-steady run's within seconds).
 const EFFECT_MARGIN: f64 = 10.0;
 
 /// The filter states of prepared realisation `p` after one RK4 step on the CPU
