@@ -1,7 +1,7 @@
 //! Parity of the GPU ensemble simulation with Øye's dynamic inflow (`[model.aero]
 //! dynamic_inflow`: shaders/dynamic_inflow.wgsl, its states in the kernel's RK4 stages) with
 //! the CPU reference (src/model/dynamic_inflow.rs, f64), in both decompositions: 30 s of two
-//! realisations of the OC3 turbine trimmed at rated wind (the filter's states start settled,
+//! realisations of the OC3 turbine trimmed at 16 m/s (the filter's states start settled,
 //! uploaded from the trim) in IEC class B turbulence, whose gusts move the blade pitch and
 //! the induction the filter lags (issue 16, "CPU–GPU parity on lavapipe for every new state
 //! and option"), and before them the filter's states themselves after one step.
