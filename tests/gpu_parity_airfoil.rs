@@ -12,12 +12,7 @@
 mod common;
 
 use common::check::{Worst, largest, zip};
-use common::{
-    AERO_CHANNELS, DECOMPOSITIONS, RuntimeDir, context, cpu_first_step, range_difference,
-    rated_turbulence, run_kept, seed,
-};
-use fowt::backend::{self, Backend, Choice};
-use fowt::cpu::CpuRunner;
+use common::{RuntimeDir, context, cpu_first_step, option_trajectories, region_3_turbulence, seed};
 use fowt::ensemble::{Prepared, prepare_batch};
 use fowt::gpu::simulation::Simulator;
 use fowt::model::coupled;
@@ -26,24 +21,13 @@ use fowt::scenario::Scenario;
 /// Realisations per run.
 const REALISATIONS: u64 = 2;
 
-/// [`rated_turbulence`] for 20 s at dt = 0.025 s (the option refuses dt > 0.0368 s:
-/// tests/unsteady_airfoil.rs), with `extra` overrides, at 16 m/s, inside region 3: at rated wind the pitch hovers about the controller's 1°
-/// switch to constant torque, a discontinuity that the two runners can take a step apart
-/// (seed 1797891933904608158: the GPU's torque ramp one step ahead at 16.5 s, RotTorq off by
-/// 2.9e-2 of its range, GenTq by 0.375 kN·m = one step of the 15 kN·m/s rate limit), which
-/// tests the controller, not the unsteady airfoil. Turbulence still swings α by degrees.
+/// [`region_3_turbulence`] for 20 s at dt = 0.025 s (the option refuses dt > 0.0368 s:
+/// tests/unsteady_airfoil.rs), with `extra` overrides; turbulence swings each element's α
+/// by degrees.
 fn load_case(seed: u64, extra: &[&str]) -> Scenario {
-    rated_turbulence(
+    region_3_turbulence(
         seed,
-        &[
-            &[
-                "simulation.duration=20",
-                "simulation.dt=0.025",
-                "wind.speed=16",
-            ],
-            extra,
-        ]
-        .concat(),
+        &[&["simulation.duration=20", "simulation.dt=0.025"], extra].concat(),
     )
 }
 
@@ -145,30 +129,17 @@ fn unsteady_airfoil_trajectories_match_the_cpu() {
     let Some(ctx) = context() else { return };
     let seed = seed();
     println!("seed {seed} (FOWT_PARITY_SEED={seed} repeats this run)");
-    let unsteady = load_case(seed, &[UNSTEADY]);
-    // The GPU runs the option: the backend opens it.
-    let choice = Choice {
-        backend: Backend::Gpu,
-        ..Choice::default()
-    };
-    backend::open(&choice, &unsteady).expect("the GPU runs the unsteady airfoil");
-    let started = std::time::Instant::now();
-    let cpu = run_kept(&CpuRunner, &unsteady, REALISATIONS);
-    let steady = run_kept(&CpuRunner, &load_case(seed, &[]), REALISATIONS);
-    println!("CPU {:.1} s wall", started.elapsed().as_secs_f64());
-    for d in DECOMPOSITIONS {
-        println!("{d}");
-        let sim = Simulator::with_decomposition(&ctx, d);
-        one_step_states(&sim, seed, &[]);
-        one_step_states(&sim, seed, &["model.aero.dynamic_inflow=true"]);
-        let started = std::time::Instant::now();
-        let gpu = run_kept(&sim, &unsteady, REALISATIONS);
-        println!("GPU {:.1} s wall", started.elapsed().as_secs_f64());
-        let mut effect = Worst::new("the unsteady airfoil's largest effect (channel)");
-        for (c, channel) in AERO_CHANNELS.iter().enumerate() {
-            let parity = range_difference("GPU vs CPU", channel, &gpu, &cpu);
-            let own = range_difference("CPU unsteady vs static", channel, &cpu, &steady);
-            println!("{parity}\n{own}");
+    let (on, off) = (load_case(seed, &[UNSTEADY]), load_case(seed, &[]));
+    let runs = option_trajectories(&ctx, &on, &off, REALISATIONS, |sim| {
+        one_step_states(sim, seed, &[]);
+        one_step_states(sim, seed, &["model.aero.dynamic_inflow=true"]);
+    });
+    for run in runs {
+        let mut effect = Worst::new(format!(
+            "{}: the unsteady airfoil's largest effect (channel)",
+            run.decomposition
+        ));
+        for (c, (parity, own)) in run.channels.iter().enumerate() {
             parity.assert_within(PARITY);
             effect.add(own.error(), c);
         }

@@ -12,11 +12,9 @@ mod common;
 
 use common::check::{Worst, largest, zip};
 use common::{
-    AERO_CHANNELS, DECOMPOSITIONS, RuntimeDir, context, cpu_first_step, range_difference,
-    rated_turbulence, run_kept, seed,
+    AERO_CHANNELS, RuntimeDir, context, cpu_first_step, option_trajectories, region_3_turbulence,
+    seed,
 };
-use fowt::backend::{self, Backend, Choice};
-use fowt::cpu::CpuRunner;
 use fowt::ensemble::{Prepared, prepare_batch};
 use fowt::gpu::simulation::Simulator;
 use fowt::model::coupled;
@@ -26,14 +24,9 @@ use fowt::scenario::Scenario;
 /// Realisations per run.
 const REALISATIONS: u64 = 2;
 
-/// [`rated_turbulence`] for 30 s at 16 m/s, inside region 3 (at rated wind the pitch crosses
-/// the controller's 1° switch to constant torque, which the runners can take a step apart:
-/// tests/gpu_parity_airfoil.rs `load_case`), with `extra` overrides.
+/// [`region_3_turbulence`] for 30 s, with `extra` overrides.
 fn load_case(seed: u64, extra: &[&str]) -> Scenario {
-    rated_turbulence(
-        seed,
-        &[&["simulation.duration=30", "wind.speed=16"], extra].concat(),
-    )
+    region_3_turbulence(seed, &[&["simulation.duration=30"], extra].concat())
 }
 
 /// Bound on the GPU's difference from the CPU, of the channel's range over the realisation:
@@ -141,32 +134,19 @@ fn dynamic_inflow_trajectories_match_the_cpu() {
     let Some(ctx) = context() else { return };
     let seed = seed();
     println!("seed {seed} (FOWT_PARITY_SEED={seed} repeats this run)");
-    let dynamic = load_case(seed, &["model.aero.dynamic_inflow=true"]);
-    // The GPU runs the option: the backend opens it.
-    let choice = Choice {
-        backend: Backend::Gpu,
-        ..Choice::default()
-    };
-    backend::open(&choice, &dynamic).expect("the GPU runs dynamic inflow");
-    let cpu = run_kept(&CpuRunner, &dynamic, REALISATIONS);
-    let quasi = run_kept(&CpuRunner, &load_case(seed, &[]), REALISATIONS);
-    for d in DECOMPOSITIONS {
-        println!("{d}");
-        let sim = Simulator::with_decomposition(&ctx, d);
-        one_step_filter_states(&sim, seed);
-        let started = std::time::Instant::now();
-        let gpu = run_kept(&sim, &dynamic, REALISATIONS);
-        println!("GPU {:.1} s wall", started.elapsed().as_secs_f64());
-        for channel in AERO_CHANNELS {
-            let parity = range_difference("GPU vs CPU", channel, &gpu, &cpu);
-            let effect = range_difference("CPU dynamic vs quasi-steady", channel, &cpu, &quasi);
-            println!("{parity}\n{effect}");
+    let on = load_case(seed, &["model.aero.dynamic_inflow=true"]);
+    let runs = option_trajectories(&ctx, &on, &load_case(seed, &[]), REALISATIONS, |sim| {
+        one_step_filter_states(sim, seed)
+    });
+    for run in runs {
+        for (channel, (parity, effect)) in AERO_CHANNELS.iter().zip(&run.channels) {
             parity.assert_within(PARITY);
             // The filter's effect is well above the parity error: a GPU that ignored the
             // filter states (or lost them) would sit at the effect's distance.
             assert!(
                 effect.error() > EFFECT_MARGIN * PARITY,
-                "{channel}: the filter's effect {} is not above the parity bound",
+                "{}, {channel}: the filter's effect {} is not above the parity bound",
+                run.decomposition,
                 effect.error()
             );
         }

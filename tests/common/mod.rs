@@ -170,7 +170,7 @@ pub fn range_difference(
     channel: &str,
     a: &[fowt::ensemble::Realisation],
     b: &[fowt::ensemble::Realisation],
-) -> check::Worst<(u64, usize)> {
+) -> RangeDifference {
     let mut worst = check::Worst::new(format!(
         "{what} {channel}, of its range (realisation, sample)"
     ));
@@ -225,16 +225,80 @@ pub const AERO_CHANNELS: [&str; 6] = [
     "PtfmPitch",
 ];
 
-/// The OC3 turbine trimmed at rated wind in turbulence (TI 0.14), still water, sampled every
-/// 0.1 s, with the scenario seed `seed` and the overrides `sets` (later ones win).
-pub fn rated_turbulence(seed: u64, sets: &[&str]) -> fowt::scenario::Scenario {
+/// The OC3 turbine trimmed at 16 m/s in turbulence (TI 0.14), still water, sampled every
+/// 0.1 s, with the scenario seed `seed` and the overrides `sets` (later ones win). Inside
+/// region 3 for the parity of the aerodynamic options: at rated wind (where the OC3 defaults
+/// put the trim on the edge of the 2½ line) the pitch crosses the controller's 1° switch to
+/// constant torque, a discontinuity the two runners can take a step apart — seed
+/// 1797891933904608158 put the GPU's torque ramp one 0.375 kN·m rate-limit step ahead at
+/// 16.5 s, RotTorq 2.9e-2 of its range off — which tests the controller, not the option.
+pub fn region_3_turbulence(seed: u64, sets: &[&str]) -> fowt::scenario::Scenario {
     let mut all = vec![
         "simulation.output_dt=0.1".to_string(),
         format!("seed={seed}"),
+        "wind.speed=16".into(),
         "wind.ti=0.14".into(),
         "waves.kind=still".into(),
     ];
     all.extend(sets.iter().map(|s| s.to_string()));
     fowt::scenario::load(std::path::Path::new("scenarios/oc3_hywind.toml"), &all)
         .expect("load case")
+}
+
+/// One decomposition's comparison of an aerodynamic option's trajectories: per channel of
+/// [`AERO_CHANNELS`] the GPU's difference from the CPU with the option on and the option's
+/// own effect on the CPU (on vs off), each of the channel's range.
+pub struct OptionTrajectories {
+    pub decomposition: fowt::gpu::simulation::Decomposition,
+    pub channels: Vec<(RangeDifference, RangeDifference)>,
+}
+
+/// A channel's largest difference of its range, at (realisation, sample).
+pub type RangeDifference = check::Worst<(u64, usize)>;
+
+/// The trajectories of `realisations` realisations of `on` (the option on) on the CPU and in
+/// both decompositions on `ctx`, against the CPU's `off` (the case without it); the backend
+/// must open the GPU for `on`. `one_step` runs first on each decomposition's simulator (the
+/// option's one-step state check).
+pub fn option_trajectories(
+    ctx: &GpuContext,
+    on: &fowt::scenario::Scenario,
+    off: &fowt::scenario::Scenario,
+    realisations: u64,
+    one_step: impl Fn(&fowt::gpu::simulation::Simulator),
+) -> Vec<OptionTrajectories> {
+    use fowt::backend::{self, Backend, Choice};
+    let choice = Choice {
+        backend: Backend::Gpu,
+        ..Choice::default()
+    };
+    backend::open(&choice, on).expect("the GPU runs the option");
+    let started = std::time::Instant::now();
+    let cpu = run_kept(&fowt::cpu::CpuRunner, on, realisations);
+    let without = run_kept(&fowt::cpu::CpuRunner, off, realisations);
+    println!("CPU {:.1} s wall", started.elapsed().as_secs_f64());
+    DECOMPOSITIONS
+        .iter()
+        .map(|&d| {
+            println!("{d}");
+            let sim = fowt::gpu::simulation::Simulator::with_decomposition(ctx, d);
+            one_step(&sim);
+            let started = std::time::Instant::now();
+            let gpu = run_kept(&sim, on, realisations);
+            println!("GPU {:.1} s wall", started.elapsed().as_secs_f64());
+            let channels = AERO_CHANNELS
+                .iter()
+                .map(|channel| {
+                    let parity = range_difference("GPU vs CPU", channel, &gpu, &cpu);
+                    let effect = range_difference("CPU on vs off", channel, &cpu, &without);
+                    println!("{parity}\n{effect}");
+                    (parity, effect)
+                })
+                .collect();
+            OptionTrajectories {
+                decomposition: d,
+                channels,
+            }
+        })
+        .collect()
 }
