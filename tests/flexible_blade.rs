@@ -78,7 +78,8 @@ fn blade_decay(mode: usize, amplitude: f64, rpm: f64, air_density: f64) -> (deca
     let inputs = at_rest(&sea, &wind, rpm == 0.0);
     let mut x = [0.0; coupled::STATE_LEN];
     x[ROTOR_SPEED] = rpm * std::f64::consts::PI / 30.0;
-    let mut x = coupled::settle_structure(&sys, &inputs, 0.0, &x).expect("settles");
+    let mut x = coupled::settle_structure(&sys, &inputs, 0.0, &x, &mut Workspace::new(&sys))
+        .expect("settles");
     x[BLADE + mode] += amplitude;
     let mut ws = Workspace::new(&sys);
     // dt = 5 ms: ≥ 180 steps a period of every blade mode (≤ 2 Hz), RK4's error ∝ (ω dt)⁴
@@ -470,7 +471,8 @@ fn the_collective_edge_mode_turns_the_free_rotor() {
     let (sea, wind) = calm(&s);
     let inputs = at_rest(&sea, &wind, false);
     let x = [0.0; coupled::STATE_LEN];
-    let mut x = coupled::settle_structure(&sys, &inputs, 0.0, &x).expect("settles");
+    let mut x = coupled::settle_structure(&sys, &inputs, 0.0, &x, &mut Workspace::new(&sys))
+        .expect("settles");
     let edge = |k: usize| BLADE + 3 * k + 2;
     for k in 0..3 {
         x[edge(k)] += 0.1;

@@ -125,9 +125,14 @@ fn tower_fa1_free_decay_rings_at_the_linearised_frequency() {
     let dt = s.simulation.dt;
     // From the static deflection under gravity, so that only the release rings.
     let rest = [0.0; STATE_LEN];
-    let mut x =
-        coupled::settle_structure(&sys, &parked_inputs(&sys, &sea, &wind, &rest), 0.0, &rest)
-            .expect("settled");
+    let mut x = coupled::settle_structure(
+        &sys,
+        &parked_inputs(&sys, &sea, &wind, &rest),
+        0.0,
+        &rest,
+        &mut coupled::Workspace::new(&sys),
+    )
+    .expect("settled");
     x[coupled::TOWER] += 0.1;
     let steps = (12.0 / linearised / dt).ceil() as usize;
     let (mut t, mut times, mut fa1) = (0.0, Vec::new(), Vec::new());

@@ -718,16 +718,16 @@ pub fn settle_structure(
     inputs: &Inputs,
     t: f64,
     x: &State,
+    ws: &mut Workspace,
 ) -> Result<State, Failure> {
     let mut x = *x;
     if sys.tower.is_none() && sys.blades.is_none() {
         return Ok(x);
     }
-    let mut ws = Workspace::new(sys);
     x[TOWER_RATE..TOWER_RATE + TOWER_MODES].fill(0.0);
     x[BLADE_RATE..BLADE_RATE + BLADE_COORDINATES].fill(0.0);
     for _ in 0..SETTLE_ITERATIONS {
-        derivative(sys, inputs, t, &x, &mut ws)?;
+        derivative(sys, inputs, t, &x, ws)?;
         let to_body = motion(&x).pose.rotation.transpose();
         let last = ws.last;
         if let Some(tower) = &sys.tower {

@@ -279,7 +279,9 @@ pub fn initial_conditions(s: &Scenario) -> Result<(State, ControllerState), Trim
         source,
     };
     let settled = coupled::settle_aero(&sys, &inputs, 0.0, &x).map_err(loads)?;
-    let settled = coupled::settle_structure(&sys, &inputs, 0.0, &settled).map_err(loads)?;
+    let mut ws = coupled::Workspace::new(&sys);
+    let settled =
+        coupled::settle_structure(&sys, &inputs, 0.0, &settled, &mut ws).map_err(loads)?;
     let settled = coupled::settle_aero(&sys, &inputs, 0.0, &settled).map_err(loads)?;
     Ok((settled, c))
 }
@@ -375,7 +377,8 @@ impl<'a> Trim<'a> {
             // Flexible blades bend ≈ 5 m at rated, which takes ≈ 3 % of the torque: the
             // balance is the deflected rotor's, as the run starts from it.
             let at = match self.sys.blades {
-                Some(_) => coupled::settle_structure(&self.sys, &inputs, 0.0, &x).map_err(loads)?,
+                Some(_) => coupled::settle_structure(&self.sys, &inputs, 0.0, &x, &mut self.ws)
+                    .map_err(loads)?,
                 None => x,
             };
             let dx =
