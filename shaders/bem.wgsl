@@ -343,18 +343,21 @@ fn loss_factor(s: Section, abs_sin_phi: f32) -> f32 {
 }
 
 // Buhl's (2005) high-induction relation solved for a, in Ning's (2014) form, returned as
-// 1 − a: with g₃ − g₁ = F − 5/3, 1 − a = (F − 5/3 + √g₂)/g₃ (and 0.5/√g₂ when g₃ → 0).
-// The CPU's a = (g₁ − √g₂)/g₃ is the same in exact arithmetic, but as φ → 0 (k ~ φ⁻²) a → 1
-// and in f32 1 − a would keep no digits: at the bracket end φ = 1e-6 the residual
-// sin φ / (1 − a) came out with a random sign (a rounded to 1 ± ulp) and Ning's bracketing
-// chose another region than the CPU.
+// 1 − a. The CPU's `buhl_induction` takes the root of g₃a² − 2g₁a + C = 0 (C = 2Fk − 4/9) as
+// C/(g₁ + √g₂) where g₁ ≥ 0 and as Ning's (g₁ − √g₂)/g₃ where g₁ < 0 (it says why); here
+// 1 − a of each: (F − 2/3 + √g₂)/(g₁ + √g₂) (g₁ − C = F − 2/3) and (F − 5/3 + √g₂)/g₃
+// (g₃ − g₁ = F − 5/3). 1 − a, not a: as φ → 0 (k ~ φ⁻²) a → 1 and in f32 1 − a would keep
+// no digits (at the bracket end φ = 1e-6 the residual sin φ / (1 − a) came out with a random
+// sign and Ning's bracketing chose another region than the CPU). The rationalised form where
+// g₁ ≥ 0: Ning's quotient is 0/0 along g₃ = 0, where its f32 residual was noise in which
+// Brent closed on a false root (tests/gpu_parity_bem.rs `…_where_buhls_relation_degenerates`).
 fn buhl_one_minus_a(k: f32, f: f32) -> f32 {
-    let g2 = max(2.0 * f * k - f * (4.0 / 3.0 - f), 0.0);
-    let g3 = 2.0 * f * k - (25.0 / 9.0 - 2.0 * f);
-    if abs(g3) < 1.0e-6 {
-        return 0.5 / sqrt(g2);
+    let g1 = 2.0 * f * k - (10.0 / 9.0 - f);
+    let root = sqrt(max(2.0 * f * k - f * (4.0 / 3.0 - f), 0.0));
+    if g1 >= 0.0 {
+        return (f - 2.0 / 3.0 + root) / (g1 + root);
     }
-    return (f - 5.0 / 3.0 + sqrt(g2)) / g3;
+    return (f - 5.0 / 3.0 + root) / (2.0 * f * k - (25.0 / 9.0 - 2.0 * f));
 }
 
 // Ning's residual and the inductions at the reflected angle `phi_c`.

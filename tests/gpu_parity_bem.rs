@@ -78,6 +78,18 @@ fn random_state(rng: &mut Xoshiro256PlusPlus, hub_height: f64) -> State {
     }
 }
 
+/// `realisations` random states (`random_state`) from a fresh seed, printed.
+fn random_states(realisations: usize) -> impl FnOnce(&Rotor) -> Vec<State> {
+    move |rotor| {
+        let seed = seed();
+        println!("seed: {seed} (FOWT_PARITY_SEED={seed} repeats this run)");
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
+        (0..realisations)
+            .map(|_| random_state(&mut rng, rotor.apex.z))
+            .collect()
+    }
+}
+
 /// Sizes of the sums behind each total: Σ|element contribution| of thrust, torque, force and
 /// moment. The f32 rounding of each element's load is relative to that element's size, so the
 /// error of a total is bounded relative to the sum of the sizes it adds up, not to the total
@@ -249,12 +261,131 @@ fn bem_gpu_matches_cpu_with_tower_shadow_downwind() {
         &rotor,
         scenario.environment.air_density,
         Some(&baseline),
-        OPTION_REALISATIONS,
+        random_states(OPTION_REALISATIONS),
         BOUND,
     );
 }
 
-/// The OC3 scenario with `overrides`.
+/// [`bem_gpu_matches_cpu`] at the states where Buhl's high-induction relation degenerates:
+/// Ning's (2014) a = (g₁ − √g₂)/g₃ is the root of g₃a² − 2g₁a + C = 0 (C = 2Fk − 4/9), and
+/// where g₃ = 2Fk − 25/9 + 2F vanishes (F < 5/6, k = 25/(18F) − 1 > 2/3) numerator and
+/// denominator vanish together. Written so, the f32 residual was noise in a narrow band of φ
+/// around that curve, and Brent could close on a false sign change there: in gpu_parity_step
+/// (seed 1797896357410655893, realisation 16, its third RK4 stage) blade 3's element 16 took
+/// φ = 0.08502 rad with residual 4.7e-5 where the CPU's root is 0.08356, its normal force 1 %
+/// high, the rotor's yaw moment off by 10 kN·m and the step's yaw 3 % off. The kernel now takes
+/// the root as C/(g₁ + √g₂) where g₁ ≥ 0 (`buhl_one_minus_a`), which has no such cancellation.
+///
+/// States: uniform wind (no shear, pose at rest, pitch 0) at three rotor speeds; for each
+/// element in the high-induction region of blade 1 (azimuth 0), the wind speed at which its
+/// CPU root lies on g₃ = 0 — where the relation's root is the linear one, a = C/(2g₁) =
+/// (21 − 18F)/(30 − 18F) — found by bisection, and 16 states a few f32 ulp apart around it
+/// (`degenerate_buhl_states`). Bound on φ: 2e-5 rad, twice the f32 spread measured on the
+/// random states (≤ 1.0e-5 rad, on the outer elements; `bem_gpu_matches_cpu`). Measured on
+/// lavapipe (6 crossings, at elements 16 and 17 of blade 1; 96 states): with Ning's form φ
+/// up to 3.1e-5 rad (element 16), thrust 1.0e-5 and torque 2.6e-5 of Σ|contributions|; with
+/// the rationalised one φ ≤ 7.5e-6 rad, thrust 6.0e-6, torque 1.5e-5. The totals keep the
+/// criterion's bound.
+#[test]
+fn bem_gpu_matches_cpu_where_buhls_relation_degenerates() {
+    let scenario = load(&[]);
+    let phi = assert_parity_on(
+        "bem_buhl",
+        &scenario.rotor,
+        scenario.environment.air_density,
+        None,
+        |rotor| degenerate_buhl_states(rotor, scenario.environment.air_density),
+        BOUND,
+    );
+    if let Some(phi) = phi {
+        phi.assert_within(DEGENERATE_PHI_BOUND);
+    }
+}
+
+/// φ bound of [`bem_gpu_matches_cpu_where_buhls_relation_degenerates`], rad (its doc says why).
+const DEGENERATE_PHI_BOUND: f64 = 2e-5;
+
+/// Prandtl's tip × hub loss factor F of an element at span `r` and inflow angle `phi`
+/// (AeroDyn 15's form, as src/model/bem.rs).
+fn loss_factor(rotor: &Rotor, r: f64, phi: f64) -> f64 {
+    let b = rotor.num_blades as f64;
+    let prandtl = |f: f64| 2.0 / PI * (-f / phi.sin().abs()).exp().acos();
+    let tip = match rotor.tip_loss {
+        true => prandtl(b * (rotor.tip_radius - r) / (2.0 * r)),
+        false => 1.0,
+    };
+    let hub = match rotor.hub_loss {
+        true => prandtl(b * (r - rotor.hub_radius) / (2.0 * rotor.hub_radius)),
+        false => 1.0,
+    };
+    tip * hub
+}
+
+/// The states of [`bem_gpu_matches_cpu_where_buhls_relation_degenerates`] (its doc).
+fn degenerate_buhl_states(rotor: &Rotor, air_density: f64) -> Vec<State> {
+    let state = |speed: f64, rpm: f64| State {
+        dofs: [0.0; 6],
+        velocity: Vec3::zeros(),
+        angular_velocity: Vec3::zeros(),
+        rotor: RotorState {
+            azimuth: 0.0,
+            speed: rpm * PI / 30.0,
+            pitch: 0.0,
+        },
+        inflow: Inflow {
+            hub_speed: speed as f32 as f64,
+            shear_exponent: 0.0,
+            hub_height: rotor.apex.z,
+        },
+    };
+    let mut out = RotorLoads::new(rotor);
+    // a − (21 − 18F)/(30 − 18F) of element i at its CPU root, where it is in Buhl's region.
+    let mut gap = |speed: f64, rpm: f64, i: usize| {
+        let s = state(speed, rpm);
+        let motion = Motion {
+            pose: Pose::from_dofs(&s.dofs),
+            velocity: s.velocity,
+            angular_velocity: s.angular_velocity,
+        };
+        out.forget_warm_start();
+        rotor_loads(rotor, air_density, &s.inflow, &motion, &s.rotor, &mut out);
+        let e = &out.elements[i];
+        let f = loss_factor(rotor, rotor.elements[i].r, e.phi);
+        (e.a > 0.4 && f < 5.0 / 6.0).then(|| e.a - (21.0 - 18.0 * f) / (30.0 - 18.0 * f))
+    };
+    let mut states = Vec::new();
+    for rpm in [9.0, 10.5, 12.1] {
+        for i in 0..rotor.elements.len() {
+            let speeds: Vec<f64> = (0..=110).map(|k| 3.0 + 0.2 * k as f64).collect();
+            for pair in speeds.windows(2) {
+                let (mut lo, mut hi) = (pair[0], pair[1]);
+                let (Some(g_lo), Some(g_hi)) = (gap(lo, rpm, i), gap(hi, rpm, i)) else {
+                    continue;
+                };
+                if g_lo * g_hi > 0.0 {
+                    continue;
+                }
+                for _ in 0..50 {
+                    let mid = 0.5 * (lo + hi);
+                    match gap(mid, rpm, i) {
+                        Some(g) if g * g_lo > 0.0 => lo = mid,
+                        Some(_) => hi = mid,
+                        None => break,
+                    }
+                }
+                println!(
+                    "element {} at {rpm} rpm: root on g₃ = 0 at {lo:.9} m/s",
+                    i + 1
+                );
+                let ulp = f64::from(f32::EPSILON) * lo;
+                states.extend((-8..8).map(|j| state(lo + f64::from(j) * ulp, rpm)));
+            }
+        }
+    }
+    assert!(!states.is_empty(), "no element's root crosses g₃ = 0");
+    states
+}
+
 /// The OC3 scenario with `overrides` on the axisymmetric quasi-steady BEM: the skewed wake and
 /// the tower's potential flow (on by default, the OC3 deck's) off unless `overrides` switch
 /// them on, so that each test exercises its option alone on its own bound.
@@ -286,7 +417,7 @@ fn assert_parity(name: &str, overrides: &[&str], realisations: usize, bound: f64
         &scenario.rotor,
         scenario.environment.air_density,
         baseline.as_ref(),
-        realisations,
+        random_states(realisations),
         bound,
     );
 }
@@ -299,18 +430,14 @@ fn assert_parity_on(
     rotor: &Rotor,
     air_density: f64,
     baseline: Option<&Rotor>,
-    realisations: usize,
+    states: impl FnOnce(&Rotor) -> Vec<State>,
     bound: f64,
-) {
+) -> Option<Worst<(usize, usize)>> {
     let _runtime_dir = RuntimeDir::set(name);
-    let Some(ctx) = context() else { return };
-    let seed = seed();
-    println!("seed: {seed} (FOWT_PARITY_SEED={seed} repeats this run)");
-    let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
+    let ctx = context()?;
     let per_rotor = rotor.num_blades * rotor.elements.len();
-    let states: Vec<State> = (0..realisations)
-        .map(|_| random_state(&mut rng, rotor.apex.z))
-        .collect();
+    let states = states(rotor);
+    let realisations = states.len();
     let inputs: Vec<BemInput> = states
         .iter()
         .map(|s| {
@@ -469,4 +596,5 @@ fn assert_parity_on(
     // coefficient error above this bound is a load formula that differs from the CPU's, not
     // rounding.
     coefficient_err.assert_within(1.0);
+    Some(phi_err)
 }

@@ -581,15 +581,21 @@ impl<'a> Section<'a> {
 const SATURATED_LOSS_EXPONENT: f64 = 40.0;
 
 /// Buhl's (2005, NREL/TP-500-36834) empirical high-induction relation solved for a, in
-/// Ning's (2014) form with the loss factor F.
+/// Ning's (2014) form with the loss factor F: a = (g₁ − √g₂)/g₃, the root of
+/// g₃a² − 2g₁a + C = 0 with C = 2Fk − 4/9 (g₂ = g₁² − g₃C).
+///
+/// Where g₁ ≥ 0 the root is taken as C/(g₁ + √g₂), its rationalised form: along g₃ = 0
+/// (F < 5/6, k = 25/(18F) − 1) Ning's numerator and denominator vanish together, and their
+/// quotient keeps no digits in f32 (the GPU's port, shaders/bem.wgsl `buhl_one_minus_a`;
+/// tests/gpu_parity_bem.rs has the case). Where g₁ < 0, g₃ < g₁ < 0 (g₃ − g₁ = F − 5/3), so
+/// Ning's form has no cancellation there, while the rationalised one would (g₁ + √g₂ → 0).
 fn buhl_induction(k: f64, f: f64) -> f64 {
     let g1 = 2.0 * f * k - (10.0 / 9.0 - f);
-    let g2 = (2.0 * f * k - f * (4.0 / 3.0 - f)).max(0.0);
-    let g3 = 2.0 * f * k - (25.0 / 9.0 - 2.0 * f);
-    if g3.abs() < 1e-6 {
-        1.0 - 0.5 / g2.sqrt()
+    let root = (2.0 * f * k - f * (4.0 / 3.0 - f)).max(0.0).sqrt();
+    if g1 >= 0.0 {
+        (2.0 * f * k - 4.0 / 9.0) / (g1 + root)
     } else {
-        (g1 - g2.sqrt()) / g3
+        (g1 - root) / (2.0 * f * k - (25.0 / 9.0 - 2.0 * f))
     }
 }
 
@@ -1167,5 +1173,24 @@ mod tests {
         let k = 2.0 / 3.0;
         assert!((buhl_induction(k, 1.0) - 0.4).abs() < 1e-12);
         assert!((buhl_induction(k + 1e-6, 1.0) - 0.4).abs() < 1e-5);
+    }
+
+    #[test]
+    fn buhl_is_the_quadratics_root_where_it_degenerates() {
+        // Along g₃ = 0 the relation g₃a² − 2g₁a + C = 0 is linear: a = C/(2g₁) =
+        // (21 − 18F)/(30 − 18F) at k = 25/(18F) − 1 (Ning 2014's form with g₃ = 0), which
+        // Ning's (g₁ − √g₂)/g₃ gives only as 0/0. F = 5/6 puts it at k = 2/3, a = 0.4.
+        for f in [0.5, 0.7, 0.8, 5.0 / 6.0] {
+            let k = 25.0 / (18.0 * f) - 1.0;
+            let linear = (21.0 - 18.0 * f) / (30.0 - 18.0 * f);
+            assert!((buhl_induction(k, f) - linear).abs() < 1e-14, "F = {f}");
+            // Continuous across the line: a step of 1e-9 in k moves a by O(1e-9).
+            assert!(
+                (buhl_induction(k + 1e-9, f) - linear).abs() < 1e-8,
+                "F = {f}"
+            );
+        }
+        // At F = 1/3, k = 2/3 the rationalised form is 0/0 and Ning's is taken: a = 0.4.
+        assert!((buhl_induction(2.0 / 3.0, 1.0 / 3.0) - 0.4).abs() < 1e-14);
     }
 }
