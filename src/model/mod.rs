@@ -16,6 +16,7 @@ pub mod controller;
 pub mod coupled;
 pub mod divergence;
 pub mod dynamic_inflow;
+pub mod energy;
 pub mod frame;
 pub mod hydrostatics;
 pub mod morison;
