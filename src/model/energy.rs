@@ -20,10 +20,10 @@
 //! M is constant (the rotor's azimuth and pitch and R are), symmetric and positive definite;
 //! K is symmetric. So with the damping C zero, `d/dt (½ żᵀ M ż + ½ zᵀ K z − fᵀ z) = żᵀ (M z̈ +
 //! K z − f) = 0`, and that sum is the energy [`mechanical`] returns:
-//! - **kinetic** `½ żᵀ M ż`: every point's `½ m |u̇|²` with u linear in z (each tower node,
-//!   the nacelle, the hub and blades lumped at the apex carried by the tower top, each blade
-//!   node by its tower top and its own modes), plus the rotor's transverse inertia turned by
-//!   the tower top (tower.rs's `J`);
+//! - **kinetic** `½ żᵀ M ż`: every point's `½ m |u̇|²` with u linear in z: each tower node,
+//!   the nacelle and the rotor (hub and blades lumped at the apex, with its inertia transverse
+//!   to the shaft, tower.rs's `J`) carried by the tower top, and each blade's modes relative
+//!   to it with their coupling to the tower top's motion (blade.rs's `C_am`);
 //! - **weight** `−fᵀ z = −g_b·(Σ_a S_a z_a + Σ_km S_km z_km)`: the work of gravity on the
 //!   first moment of the displaced masses, the first-order `Σ m g Δh` of every mass (datum: the
 //!   undeflected structure);
@@ -36,10 +36,11 @@
 //!   spring's `½ K_δ δ²` (held with the rotor locked).
 //!
 //! Not covered (refused by [`mechanical`] with the reason): the free platform, whose
-//! hydrostatic, Morison and mooring loads have no potential in the model and whose Coriolis
-//! terms with the tower are left out (tower.rs); a turning rotor, whose Coriolis terms with
-//! the blades are left out (blade.rs) and whose coupling to the tower top's roll is not
-//! symmetric (coupled.rs `blade_accelerations`).
+//! hydrostatic and mooring potentials this energy does not hold (nor has the Morison drag
+//! one), whose Coriolis terms with the tower are left out (tower.rs) and whose orientation
+//! turns the blades' gravity stiffness `(g_b·z_b) K_g` without a reaction on it; a turning
+//! rotor, whose Coriolis terms with the blades are left out (blade.rs) and whose coupling to
+//! the tower top's roll is not symmetric (coupled.rs `blade_accelerations`).
 
 use crate::model::coupled::{self, AZIMUTH, ROTOR_SPEED, State, System, TWIST, TWIST_RATE};
 use crate::model::frame::Vec3;
@@ -60,9 +61,9 @@ pub type StructureVector = SVector<f64, STRUCTURE_DOFS>;
 pub enum NotConserved {
     /// The platform is free (module docs).
     #[error(
-        "the platform is free: its hydrostatic, Morison and mooring loads have no potential in \
-         the model and the tower's Coriolis terms are left out; hold it (`[model.dofs] \
-         platform = false`)"
+        "the platform is free: the energy holds no hydrostatic or mooring potential and the \
+         model leaves out the tower's Coriolis terms with the platform; hold it \
+         (`[model.dofs] platform = false`)"
     )]
     PlatformFree,
     /// The rotor or the generator turns (module docs).
