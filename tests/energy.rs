@@ -1,8 +1,8 @@
 //! Issue #13's energy check of the flexible structure (src/model/energy.rs): the land-based
 //! NREL 5 MW (`scenarios/nrel5mw_onshore.toml`: platform held, every tower and blade DOF
-//! on) with its structural damping zeroed, no aerodynamics (air density 0, no wind), the
-//! rotor locked at rest (no generator torque), released from the static deflection under a
-//! tower-top and a blade load.
+//! on) with its structural damping zeroed, no aerodynamics (air density 0, no wind, the BEM
+//! elements removed), the rotor locked at rest (no generator torque), released from the
+//! static deflection under a tower-top force and a uniform flapwise load on each blade.
 //!
 //! The rotor is locked rather than free: with it free the edges turn it and the model's
 //! equations leave out the spin's Coriolis terms (src/model/structure/blade.rs), so they
@@ -36,20 +36,23 @@ fn load(file: &str) -> Scenario {
     scenario::load(&path, &[]).expect("the scenario loads")
 }
 
-/// The onshore turbine's coupled model with every damping zeroed, no air and no
-/// hydrodynamic or mooring model (they act on nothing with the platform held: cleared only
-/// to save their evaluation).
-fn undamped() -> System {
+/// The onshore turbine's coupled model with every damping zeroed and no air, and the
+/// generalised forces of its release load ([`release_load`]). Its BEM elements and its
+/// hydrodynamic and mooring models are cleared: with no air and the platform held they load
+/// nothing, and the BEM took 70 % of the run's time.
+fn undamped() -> (System, StructureVector) {
     let mut sys = System::new(&load("nrel5mw_onshore.toml"));
     sys.environment.air_density = 0.0;
-    sys.mooring.lines.clear();
-    sys.morison.strips.clear();
     let tower = sys.tower.as_mut().expect("tower DOFs on");
     tower.damping.fill(0.0);
     let blades = sys.blades.as_mut().expect("blade DOFs on");
     blades.damping.fill(0.0);
     sys.torsion.as_mut().expect("drivetrain DOF on").damping = 0.0;
-    sys
+    let release = release_load(&sys);
+    sys.rotor.elements.clear();
+    sys.mooring.lines.clear();
+    sys.morison.strips.clear();
+    (sys, release)
 }
 
 /// The tower-top load (N, body axes: fore-aft and side-to-side, about the rated rotor's
@@ -79,12 +82,12 @@ fn release_load(sys: &System) -> StructureVector {
 }
 
 /// The state released at rest from the static deflection under its weight and the release
-/// load, with the structure `form` of the rotor locked at azimuth 0.
-fn released(sys: &System) -> (State, Structure) {
+/// load `release`, with the structure `form` of the rotor locked at azimuth 0.
+fn released(sys: &System, release: &StructureVector) -> (State, Structure) {
     let mut x = [0.0; STATE_LEN];
     let form = Structure::new(sys, &x, 0.0);
     let mut loaded = form.clone();
-    loaded.load += release_load(sys);
+    loaded.load += release;
     let z = loaded.equilibrium().expect("K is regular");
     x[coupled::TOWER..coupled::TOWER + TOWER_MODES].copy_from_slice(&z.as_slice()[..TOWER_MODES]);
     x[coupled::BLADE..coupled::BLADE + energy::STRUCTURE_DOFS - TOWER_MODES]
@@ -92,24 +95,32 @@ fn released(sys: &System) -> (State, Structure) {
     (x, form)
 }
 
-/// The structure's vibration energy (J, above its static equilibrium) left after `steps` RK4
-/// steps of `h` in each natural mode of `form` released at rest from `z`: `½ λ η²
-/// |R(i√λ h)|^{2 steps}`, η the M-orthonormal modal coordinate.
-fn predicted_vibration(form: &Structure, z: &StructureVector, h: f64, steps: usize) -> f64 {
+/// Each natural mode of `form` released at rest from `z`: its squared circular frequency λ
+/// (rad²/s²) and its vibration energy `½ λ η²` (J, above the static equilibrium), η the
+/// M-orthonormal modal coordinate.
+fn modal_energies(form: &Structure, z: &StructureVector) -> Vec<(f64, f64)> {
     let d = |m: &energy::StructureMatrix| DMatrix::from_fn(m.nrows(), m.ncols(), |i, j| m[(i, j)]);
     let (values, vectors) =
         generalised_eigen(&d(&form.stiffness), &d(&form.mass)).expect("M positive definite");
     let offset = z - form.equilibrium().expect("K is regular");
-    let mass = d(&form.mass);
     let offset = DMatrix::from_column_slice(offset.len(), 1, offset.as_slice());
-    let eta = vectors.transpose() * mass * offset;
+    let eta = vectors.transpose() * d(&form.mass) * offset;
     values
         .iter()
-        .enumerate()
-        .map(|(i, &lambda)| {
+        .zip(eta.iter())
+        .map(|(&lambda, eta)| (lambda, 0.5 * lambda * eta * eta))
+        .collect()
+}
+
+/// The vibration energy (J) `modes` ([`modal_energies`]) keep after `steps` RK4 steps of
+/// `h`: `Σ ½ λ η² |R(i√λ h)|^{2 steps}`.
+fn predicted_vibration(modes: &[(f64, f64)], h: f64, steps: usize) -> f64 {
+    modes
+        .iter()
+        .map(|&(lambda, energy)| {
             let w = lambda.sqrt() * h;
             let factor = 1.0 - w.powi(6) / 72.0 + w.powi(8) / 576.0;
-            0.5 * lambda * eta[i] * eta[i] * factor.powi(steps as i32)
+            energy * factor.powi(steps as i32)
         })
         .sum()
 }
@@ -157,8 +168,8 @@ struct Balance {
     vibration: f64,
 }
 
-fn balance(sys: &System, h: f64, duration: f64) -> Balance {
-    let (x, form) = released(sys);
+fn balance((sys, release): (&System, &StructureVector), h: f64, duration: f64) -> Balance {
+    let (x, form) = released(sys, release);
     let (z, _) = energy::coordinates(&x);
     let resting = form
         .energy(
@@ -166,12 +177,13 @@ fn balance(sys: &System, h: f64, duration: f64) -> Balance {
             &StructureVector::zeros(),
         )
         .total();
+    let modes = modal_energies(&form, &z);
     let e = energies(sys, &x, h, duration);
     let vibration = e[0] - resting;
     let mut residual = Worst::new(format!("energy against RK4's dissipation, dt {h} s"));
     let mut drift = Worst::new(format!("|E − E(0)| / E(0), dt {h} s"));
     for (n, got) in e.iter().enumerate() {
-        let want = resting + predicted_vibration(&form, &z, h, n);
+        let want = resting + predicted_vibration(&modes, h, n);
         residual.compare(*got, want, vibration, n);
         drift.compare(*got, e[0], e[0].abs(), n);
     }
@@ -190,8 +202,8 @@ const RESIDUAL: f64 = 1e-9;
 
 #[test]
 fn the_energy_drifts_by_rk4s_dissipation_alone() {
-    let sys = undamped();
-    let (x, _) = released(&sys);
+    let (sys, release) = undamped();
+    let (x, _) = released(&sys, &release);
     let e0 = energy::mechanical(&sys, &x, 0.0).expect("conserved");
     println!(
         "E(0) = {:.6e} J: strain {:.6e}, weight {:.6e}, kinetic {:.1e}",
@@ -203,7 +215,7 @@ fn the_energy_drifts_by_rk4s_dissipation_alone() {
     // The default dt (0.05 s) halved twice, to the onshore scenario's (0.0125 s, the OC3
     // deck's DT); one thread each.
     let steps = [0.05, 0.025, 0.0125];
-    let system = &sys;
+    let system = (&sys, &release);
     let runs: Vec<Balance> = std::thread::scope(|scope| {
         let handles: Vec<_> = steps
             .iter()
@@ -228,11 +240,14 @@ fn the_energy_drifts_by_rk4s_dissipation_alone() {
     // prediction's next halving, to 0.00625 s, divides by 31. At 0.05 s flap 1 collective
     // (77 % of the energy, 0.688 Hz, ωh = 0.216) alone loses (ωh)⁶/72 = 1.4e-6 a step, 1.7 %
     // in 12 000 steps: the issue's 1e-4 is met at 0.0125 s, not at the default dt, and
-    // issue #13's item stays open for it.
+    // issue #13's item stays open for it. How fine a dt meets it depends on the release's
+    // share in the 2–3 Hz modes: released instead under 25 m/s² on the blades' mass (more
+    // flap 2) the drift at 0.0125 s was 6.6e-4 (a trial, not run here).
     let drifts: Vec<f64> = runs.iter().map(|b| b.drift).collect();
     assert!(drifts[2] < 1e-4, "drift {} at dt 0.0125 s", drifts[2]);
     for pair in drifts.windows(2) {
-        // At least the 2⁴ of RK4's order: a modelling error would not shrink with dt.
+        // More than 10 (15 and 24 measured, short of 2⁵ at the coarse steps, above): a
+        // modelling error's drift would not shrink with dt.
         assert!(pair[0] > 10.0 * pair[1], "halving dt: {drifts:?}");
     }
 }
@@ -242,10 +257,10 @@ fn a_non_conservative_coupling_breaks_the_balance() {
     // The tower's FA2 row with its FA1 coupling's sign flipped (K₂₁ = −K₁₂): a circulatory
     // force, which no potential has: the balance that holds to 1e-12 otherwise fails by
     // 6.2e-3 of the vibration energy within 60 s (bound: three orders above RESIDUAL).
-    let mut sys = undamped();
+    let (mut sys, release) = undamped();
     let tower = sys.tower.as_mut().expect("tower");
     tower.stiffness[(1, 0)] = -tower.stiffness[(0, 1)];
-    let b = balance(&sys, 0.05, 60.0);
+    let b = balance((&sys, &release), 0.05, 60.0);
     println!("flipped coupling: {}", b.residual);
     assert!(b.residual.error() > 1e3 * RESIDUAL, "{}", b.residual);
 }
@@ -258,7 +273,7 @@ fn the_energy_is_refused_where_the_model_conserves_none() {
         energy::mechanical(&floating, &x, 0.0),
         Err(NotConserved::PlatformFree)
     );
-    let sys = undamped();
+    let (sys, _) = undamped();
     let mut x = [0.0; STATE_LEN];
     x[coupled::ROTOR_SPEED] = 0.5;
     let err = energy::mechanical(&sys, &x, 0.0).expect_err("a turning rotor");
