@@ -29,24 +29,27 @@ use fowt::scenario::{self, Scenario};
 use nalgebra::DMatrix;
 use std::path::Path;
 
-fn load(file: &str) -> Scenario {
+fn load(file: &str, sets: &[&str]) -> Scenario {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("scenarios")
         .join(file);
-    scenario::load(&path, &[]).expect("the scenario loads")
+    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    scenario::load(&path, &sets).expect("the scenario loads")
 }
 
 /// The onshore turbine's coupled model with every damping zeroed and no air, and the
 /// generalised forces of its release load ([`release_load`]). Its BEM elements and its
 /// hydrodynamic and mooring models are cleared: with no air and the platform held they load
 /// nothing, and the BEM took 70 % of the run's time.
-fn undamped() -> (System, StructureVector) {
-    let mut sys = System::new(&load("nrel5mw_onshore.toml"));
+fn undamped(sets: &[&str]) -> (System, StructureVector) {
+    let mut sys = System::new(&load("nrel5mw_onshore.toml", sets));
     sys.environment.air_density = 0.0;
-    let tower = sys.tower.as_mut().expect("tower DOFs on");
-    tower.damping.fill(0.0);
-    let blades = sys.blades.as_mut().expect("blade DOFs on");
-    blades.damping.fill(0.0);
+    if let Some(tower) = sys.tower.as_mut() {
+        tower.damping.fill(0.0);
+    }
+    if let Some(blades) = sys.blades.as_mut() {
+        blades.damping.fill(0.0);
+    }
     sys.torsion.as_mut().expect("drivetrain DOF on").damping = 0.0;
     let release = release_load(&sys);
     sys.rotor.elements.clear();
@@ -64,13 +67,16 @@ const BLADE_LOAD: f64 = 5e3;
 /// The generalised forces of [`TOP_FORCE`] and [`BLADE_LOAD`] (the load times each mode's
 /// displacement at its point, summed over the BEM elements' lengths for the blades).
 fn release_load(sys: &System) -> StructureVector {
-    let tower = sys.tower.as_ref().expect("tower");
-    let blades = sys.blades.as_ref().expect("blades");
     let top = nalgebra::Vector3::new(TOP_FORCE[0], TOP_FORCE[1], 0.0);
     let mut f = StructureVector::zeros();
-    for a in 0..TOWER_MODES {
-        f[a] = top.dot(&tower.top_translation[a]);
+    if let Some(tower) = &sys.tower {
+        for a in 0..TOWER_MODES {
+            f[a] = top.dot(&tower.top_translation[a]);
+        }
     }
+    let Some(blades) = &sys.blades else {
+        return f;
+    };
     for k in 0..blades.num_blades {
         for (shapes, element) in blades.elements.iter().zip(&sys.rotor.elements) {
             for (m, [phi, _]) in shapes.iter().enumerate() {
@@ -202,7 +208,7 @@ const RESIDUAL: f64 = 1e-9;
 
 #[test]
 fn the_energy_drifts_by_rk4s_dissipation_alone() {
-    let (sys, release) = undamped();
+    let (sys, release) = undamped(&[]);
     let (x, _) = released(&sys, &release);
     let e0 = energy::mechanical(&sys, &x, 0.0).expect("conserved");
     println!(
@@ -257,7 +263,7 @@ fn a_non_conservative_coupling_breaks_the_balance() {
     // The tower's FA2 row with its FA1 coupling's sign flipped (K₂₁ = −K₁₂): a circulatory
     // force, which no potential has: the balance that holds to 1e-12 otherwise fails by
     // 6.2e-3 of the vibration energy within 60 s (bound: three orders above RESIDUAL).
-    let (mut sys, release) = undamped();
+    let (mut sys, release) = undamped(&[]);
     let tower = sys.tower.as_mut().expect("tower");
     tower.stiffness[(1, 0)] = -tower.stiffness[(0, 1)];
     let b = balance((&sys, &release), 0.05, 60.0);
@@ -266,14 +272,49 @@ fn a_non_conservative_coupling_breaks_the_balance() {
 }
 
 #[test]
+fn the_balance_holds_with_the_tower_or_the_blades_alone() {
+    // The energy's other two assemblies: the tower's mass matrix alone (blade DOFs off) and
+    // the blades' on a rigid tower; 60 s at the default dt. Measured residuals 3.5e-14 and
+    // 5.0e-14.
+    let blades_off = [
+        "model.dofs.flap1=false",
+        "model.dofs.flap2=false",
+        "model.dofs.edge1=false",
+    ];
+    let tower_off = [
+        "model.dofs.tower_fa1=false",
+        "model.dofs.tower_fa2=false",
+        "model.dofs.tower_ss1=false",
+        "model.dofs.tower_ss2=false",
+    ];
+    for (sets, tower, blades) in [
+        (&blades_off[..], true, false),
+        (&tower_off[..], false, true),
+    ] {
+        let (sys, release) = undamped(sets);
+        assert_eq!(sys.tower.is_some(), tower, "{sets:?}");
+        assert_eq!(sys.blades.is_some(), blades, "{sets:?}");
+        let b = balance((&sys, &release), 0.05, 60.0);
+        println!("{sets:?}: {}, drift {:.3e}", b.residual, b.drift);
+        // The energy is the release's, not a zero that balances trivially.
+        assert!(
+            b.vibration > 0.5,
+            "{sets:?}: vibration {} E(0)",
+            b.vibration
+        );
+        b.residual.assert_within(RESIDUAL);
+    }
+}
+
+#[test]
 fn the_energy_is_refused_where_the_model_conserves_none() {
-    let floating = System::new(&load("oc3_hywind.toml"));
+    let floating = System::new(&load("oc3_hywind.toml", &[]));
     let x = [0.0; STATE_LEN];
     assert_eq!(
         energy::mechanical(&floating, &x, 0.0),
         Err(NotConserved::PlatformFree)
     );
-    let (sys, _) = undamped();
+    let (sys, _) = undamped(&[]);
     let mut x = [0.0; STATE_LEN];
     x[coupled::ROTOR_SPEED] = 0.5;
     let err = energy::mechanical(&sys, &x, 0.0).expect_err("a turning rotor");
