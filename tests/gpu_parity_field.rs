@@ -14,7 +14,8 @@ mod common;
 
 use common::check::{Worst, largest, smallest, zip};
 use common::{
-    DECOMPOSITIONS, RuntimeDir, context, del_parity, dof_trajectory_errors, kept_series, seed,
+    DECOMPOSITIONS, RuntimeDir, context, controller_events, del_parity, dof_trajectory_errors,
+    kept_series, seed,
 };
 use fowt::cpu::CpuRunner;
 use fowt::ensemble::{self, Realisation};
@@ -100,8 +101,14 @@ fn parity(sim: &Simulator, s: &Scenario) {
     }
     // Platform DOFs: within 1e-3 of the largest range of their kind, the bound and reasoning
     // of tests/gpu_parity_step.rs `trajectories` (the field changes the loads, not the f32
-    // rounding that the coupled state carries).
-    for worst in dof_trajectory_errors(&gpu, &cpu) {
+    // rounding that the coupled state carries), before a controller event as there; with two
+    // realisations none may part.
+    let events = controller_events(s, &gpu, &cpu);
+    assert!(
+        events.iter().all(Option::is_none),
+        "controller events: {events:?}"
+    );
+    for worst in dof_trajectory_errors(&gpu, &cpu, &events) {
         println!("{worst}");
         worst.assert_within(1e-3);
     }

@@ -10,7 +10,8 @@ mod common;
 
 use common::check::{Worst, largest, zip};
 use common::{
-    DECOMPOSITIONS, RuntimeDir, context, del_parity, dof_trajectory_errors, kept_series, seed,
+    DECOMPOSITIONS, RuntimeDir, context, controller_events, del_parity, dof_trajectory_errors,
+    kept_series, seed,
 };
 use fowt::channels::PLATFORM_DOFS;
 use fowt::cpu::CpuRunner;
@@ -105,38 +106,68 @@ fn one_step(sim: &Simulator, seed: u64) {
     }
 }
 
-/// 60 s trajectories sampled every 0.1 s: each platform DOF of each realisation within 2e-3
+/// 60 s trajectories sampled every 0.1 s: each platform DOF of each realisation within 1e-3
 /// of the motion's scale over the realisation (issue 4's item 2): the largest range of the
 /// DOFs of its kind (translations: surge, sway, heave; rotations: roll, pitch, yaw). From rest
 /// the platform surges ~10 m and pitches ~5° in the first minute. The f32 rounding enters
 /// the coupled state through those large motions, so a weakly excited DOF (roll, driven by
 /// the rotor torque alone, a tenth of pitch) carries an error of the large DOF's size: scaled
-/// by its own small range, seed 20261218 put roll at 1.7e-3. Why 2e-3 and not the 1e-3 of
-/// the smooth models: at rated wind the controller's switches (region 3 at 1° of pitch, the
-/// torque's rate limit) are discontinuous in the generator speed, so a realisation whose
-/// speed reaches one within rounding takes it a step apart on the two sides; the worst of
-/// 64 turbulent realisations then carries that step's torque difference. Seed
+/// by its own small range, seed 20261218 put roll at 1.7e-3.
+///
+/// Controller events: at rated wind the controller's switch to region 3 at 1° of pitch is
+/// discontinuous in the state, so a realisation whose pitch reaches it within rounding takes
+/// it a step apart on the two sides, and the runners then integrate different torques. Seed
 /// 1797877442190926301 (the same before and after the field's streaming, bit for bit):
-/// realisation 3's generator torque, ramping at its 15 kN·m/s rate limit at t ≈ 35 s, leads
-/// by one step (0.75 kN·m) on the GPU; the pitch then differs by 0.03°, and PtfmPitch's
-/// error grows from 1e-5 at 37 s to 1.12e-3 at 49.5 s (`fowt ensemble` of the case on both
-/// backends, realisation 3 kept). The smooth 8 m/s case of tests/gpu_parity_structure.rs
-/// stays ≤ 4.5e-5.
+/// realisation 3's generator torque, ramping at its 15 kN·m/s rate limit at t ≈ 35 s, leads by
+/// one step (0.75 kN·m) on the GPU; the pitch then differs by 0.03°, and PtfmPitch's error
+/// grows from 1e-5 at 37 s to 1.12e-3 at 49.5 s (`fowt ensemble` of the case on both
+/// backends, realisation 3 kept). Such a realisation is compared up to the sample before its
+/// torques part (`common::controller_events`), and its DELs are left out; at most
+/// [`MAX_CONTROLLER_EVENTS`] of the 64 may have one, so that a runner whose torque differs
+/// everywhere still fails. Measured on lavapipe with that seed on today's model (whose OC3
+/// aerodynamic defaults moved the trajectories: the event is gone): no event in either
+/// decomposition, every sample compared, PtfmPitch ≤ 3.1e-5, the others ≤ 1.1e-5, DELs
+/// ≤ 6.3e-5 — the 1e-3 criterion with a factor 30 to spare. The smooth 8 m/s case of
+/// tests/gpu_parity_structure.rs stays ≤ 4.5e-5.
 fn trajectories(sim: &Simulator, seed: u64) {
     let s = load_case(60.0, 0.1, seed);
     let (gpu, cpu) = both(sim, &s);
-    for worst in dof_trajectory_errors(&gpu, &cpu) {
+    let events = controller_events(&s, &gpu, &cpu);
+    for (c, event) in zip("realisations", &cpu, &events) {
+        if let Some(k) = event {
+            let t = kept_series(c, "Time")[*k];
+            println!(
+                "realisation {}: the runners' torques part at {t:.1} s: compared before it",
+                c.index
+            );
+        }
+    }
+    let count = events.iter().flatten().count();
+    assert!(
+        count <= MAX_CONTROLLER_EVENTS,
+        "{count} realisations with a controller event (at most {MAX_CONTROLLER_EVENTS})"
+    );
+    for worst in dof_trajectory_errors(&gpu, &cpu, &events) {
         println!("{worst}");
-        worst.assert_within(2e-3);
+        worst.assert_within(1e-3);
     }
     // Damage-equivalent loads from the device's turning points against rainflow on the CPU's
-    // f64 series: the histories lie within 2e-3 of their range of each other, so each cycle's
-    // range moves by at most 4e-3 of the largest; 1e-2 leaves a margin for a cycle that the
+    // f64 series: the histories lie within 1e-3 of their range of each other, so each cycle's
+    // range moves by at most 2e-3 of the largest; 1e-2 leaves a margin for a cycle that the
     // two sides pair differently at a near-tie.
-    let worst = del_parity("60 s", &gpu, &cpu);
+    let smooth = |r: &[Realisation]| -> Vec<Realisation> {
+        zip("realisations", r, &events)
+            .filter(|(_, e)| e.is_none())
+            .map(|(x, _)| x.clone())
+            .collect()
+    };
+    let worst = del_parity("60 s", &smooth(&gpu), &smooth(&cpu));
     println!("{worst}");
     worst.assert_within(1e-2);
 }
+
+/// Realisations of [`trajectories`] that may part at a controller event (its doc).
+const MAX_CONTROLLER_EVENTS: usize = 8;
 
 /// A turning-point buffer too small for its history is flagged: the channel's DELs are NaN,
 /// never those of a truncated history; a buffer that held its history gives the same DELs as

@@ -104,14 +104,42 @@ pub fn kept_series<'a>(r: &'a fowt::ensemble::Realisation, channel: &str) -> &'a
     record.column(channel).expect("channel")
 }
 
-/// Each platform DOF's largest error, GPU against CPU over every kept sample, relative to the
-/// largest range of the DOFs of its kind (translations: surge, sway, heave; rotations: roll,
-/// pitch, yaw) on the CPU over the realisation (tests/gpu_parity_step.rs `trajectories` has
-/// why the kind's range).
+/// Per realisation, the first kept sample at which the two runners' generator torques differ
+/// by more than half the torque's rate-limited change over one step (`scenario`'s controller
+/// and dt), or `None`: a controller event taken a step apart.
+///
+/// At rated wind the torque law switches at the 1° pitch of region 3 (and is rate-limited
+/// toward its new value), a discontinuity in the state: a realisation whose pitch reaches it
+/// within rounding switches on one side a step earlier, and from then on the two runners
+/// integrate different inputs — no longer a parity question. Outside such an event the
+/// torques agree to the generator speed's f32 error times the 2½ law's slope (≈ 1e-3 kN·m),
+/// far below half a step (0.375 kN·m at 15 kN·m/s and 0.05 s).
+pub fn controller_events(
+    scenario: &fowt::scenario::Scenario,
+    gpu: &[fowt::ensemble::Realisation],
+    cpu: &[fowt::ensemble::Realisation],
+) -> Vec<Option<usize>> {
+    let threshold = 0.5 * scenario.controller.max_torque_rate * scenario.simulation.dt / 1e3;
+    check::zip("realisations", gpu, cpu)
+        .map(|(g, c)| {
+            let mut torques = check::zip("GenTq", kept_series(g, "GenTq"), kept_series(c, "GenTq"));
+            // `!(≤)`: a NaN torque is an event too, and then fails the comparison before it.
+            torques.position(|(a, b)| !((a - b).abs() <= threshold))
+        })
+        .collect()
+}
+
+/// Each platform DOF's largest error, GPU against CPU over the kept samples before each
+/// realisation's `ends` (every sample where `None`), relative to the largest range of the
+/// DOFs of its kind (translations: surge, sway, heave; rotations: roll, pitch, yaw) on the
+/// CPU over the realisation (tests/gpu_parity_step.rs `trajectories` has why the kind's
+/// range).
 pub fn dof_trajectory_errors(
     gpu: &[fowt::ensemble::Realisation],
     cpu: &[fowt::ensemble::Realisation],
+    ends: &[Option<usize>],
 ) -> Vec<check::Worst<(u64, usize)>> {
+    assert_eq!(ends.len(), cpu.len(), "an end per realisation");
     use fowt::channels::PLATFORM_DOFS;
     let range = |r: &fowt::ensemble::Realisation, channel: &str| {
         let what = format!("{channel} CPU samples of realisation {}", r.index);
@@ -130,11 +158,11 @@ pub fn dof_trajectory_errors(
             let mut worst = check::Worst::new(format!(
                 "{channel}, of its kind's largest range (realisation, sample)"
             ));
-            for (g, c) in check::zip("realisations", gpu, cpu) {
+            for ((g, c), end) in check::zip("realisations", gpu, cpu).zip(ends) {
                 let scale = check::largest("ranges", kind.iter().map(|k| range(c, k)))
                     .max(f64::MIN_POSITIVE);
                 let samples = check::zip(channel, kept_series(g, channel), kept_series(c, channel));
-                for (k, (a, b)) in samples.enumerate() {
+                for (k, (a, b)) in samples.take(end.unwrap_or(usize::MAX)).enumerate() {
                     worst.compare(*a, *b, scale, (g.index, k));
                 }
             }
