@@ -46,6 +46,17 @@ struct State {
     inflow: Inflow,
 }
 
+impl State {
+    /// The platform's motion of this state.
+    fn motion(&self) -> Motion {
+        Motion {
+            pose: Pose::from_dofs(&self.dofs),
+            velocity: self.velocity,
+            angular_velocity: self.angular_velocity,
+        }
+    }
+}
+
 fn random_state(rng: &mut Xoshiro256PlusPlus, hub_height: f64) -> State {
     let deg = PI / 180.0;
     let mut u = |lo: f64, hi: f64| uniform(rng, lo, hi);
@@ -342,13 +353,15 @@ fn degenerate_buhl_states(rotor: &Rotor, air_density: f64) -> Vec<State> {
     // a − (21 − 18F)/(30 − 18F) of element i at its CPU root, where it is in Buhl's region.
     let mut gap = |speed: f64, rpm: f64, i: usize| {
         let s = state(speed, rpm);
-        let motion = Motion {
-            pose: Pose::from_dofs(&s.dofs),
-            velocity: s.velocity,
-            angular_velocity: s.angular_velocity,
-        };
         out.forget_warm_start();
-        rotor_loads(rotor, air_density, &s.inflow, &motion, &s.rotor, &mut out);
+        rotor_loads(
+            rotor,
+            air_density,
+            &s.inflow,
+            &s.motion(),
+            &s.rotor,
+            &mut out,
+        );
         let e = &out.elements[i];
         let f = loss_factor(rotor, rotor.elements[i].r, e.phi);
         (e.a > 0.4 && f < 5.0 / 6.0).then(|| e.a - (21.0 - 18.0 * f) / (30.0 - 18.0 * f))
@@ -479,11 +492,7 @@ fn assert_parity_on(
         Worst::new("element |Δc_n| + |Δc_t| of its bound (realisation, element)");
     let polar_bounds: Vec<(f64, f64)> = rotor.polars.iter().map(polar_bounds).collect();
     for (i, s) in states.iter().enumerate() {
-        let motion = Motion {
-            pose: Pose::from_dofs(&s.dofs),
-            velocity: s.velocity,
-            angular_velocity: s.angular_velocity,
-        };
+        let motion = s.motion();
         cpu.forget_warm_start();
         rotor_loads(rotor, air_density, &s.inflow, &motion, &s.rotor, &mut cpu);
         if let (Some(base), Some(out)) = (baseline, without.as_mut()) {

@@ -123,8 +123,11 @@ pub fn controller_events(
     check::zip("realisations", gpu, cpu)
         .map(|(g, c)| {
             let mut torques = check::zip("GenTq", kept_series(g, "GenTq"), kept_series(c, "GenTq"));
-            // `!(≤)`: a NaN torque is an event too, and then fails the comparison before it.
-            torques.position(|(a, b)| !((a - b).abs() <= threshold))
+            // A NaN torque counts as an event (its realisation fails the status checks anyway).
+            torques.position(|(a, b)| {
+                let d = (a - b).abs();
+                d.is_nan() || d > threshold
+            })
         })
         .collect()
 }
