@@ -418,15 +418,17 @@ impl Lookup<'_> {
 }
 
 /// What the residual evaluation at one (reflected) inflow angle produces beyond the residual:
-/// the inductions, the polar's c_l and c_d (as looked up, before the reflection), and the
-/// angle's sine and cosine, which the loads reuse where their φ is that angle. Only what
-/// the loads need: [`brent`] copies it at each iterate.
+/// the inductions, the polar's c_l and c_d (as looked up, before the reflection), the
+/// angle's sine and cosine, which the loads reuse where their φ is that angle, and the loss
+/// factor F there, which the skewed-wake correction reuses at the root. Only what the loads
+/// need: [`brent`] copies it at each iterate.
 #[derive(Debug, Clone, Copy)]
 struct Induction {
     a: f64,
     a_prime: f64,
     lift_drag: (f64, f64),
     sin_cos: (f64, f64),
+    loss: f64,
 }
 
 /// The solved (reflected) inflow angle, the width of its final bracket, the residual there
@@ -561,6 +563,7 @@ impl<'a> Section<'a> {
             a_prime,
             lift_drag: (coefficients.cl, coefficients.cd),
             sin_cos: (s, c),
+            loss: f,
         };
         (residual, induction)
     }
@@ -757,9 +760,8 @@ fn solve_element_from(
         airfoil,
     } = inputs;
     let theta = element.twist + pitch;
-    // The loss factor F at the solved φ, for the skewed-wake correction; 1 without induction
-    // (a = 0 there, which the correction leaves at 0). `root.phi` is the reflected angle.
-    let (phi, root, loss) = if vx.abs() < MIN_VELOCITY || vy.abs() < MIN_VELOCITY {
+    // `root.phi` is the reflected angle.
+    let (phi, root) = if vx.abs() < MIN_VELOCITY || vy.abs() < MIN_VELOCITY {
         let phi = vx.atan2(vy);
         let c = lookup.coefficients(phi - theta);
         let none = Induction {
@@ -767,6 +769,7 @@ fn solve_element_from(
             a_prime: 0.0,
             lift_drag: (c.cl, c.cd),
             sin_cos: phi.sin_cos(),
+            loss: 1.0,
         };
         let root = Root {
             phi,
@@ -775,7 +778,7 @@ fn solve_element_from(
             slope: 0.0,
             at: none,
         };
-        (phi, root, 1.0)
+        (phi, root)
     } else {
         let section = Section::new(rotor, element, lookup, theta, vx, vy);
         // The warm start's centre: at a converged root φ = atan2(V_x (1 − a), V_y (1 + a′)),
@@ -787,14 +790,7 @@ fn solve_element_from(
                 warm_inflow_angle(&section, section.physical_phi(predicted), p.slope)
             })
             .unwrap_or_else(|| solve_inflow_angle(&section));
-        // The reflections keep |sin φ|, so F is the physical angle's; only the correction
-        // needs it (one exp and acos pair more per element).
-        let loss = if skew.is_some() {
-            section.loss_factor(root.phi.sin().abs())
-        } else {
-            1.0
-        };
-        (section.physical_phi(root.phi), root, loss)
+        (section.physical_phi(root.phi), root)
     };
     let induction = root.at;
     let a = induction
@@ -805,12 +801,16 @@ fn solve_element_from(
         .clamp(TANGENTIAL_INDUCTION_RANGE.0, TANGENTIAL_INDUCTION_RANGE.1);
     let quasi_steady = (a, a_prime);
     let (a, a_prime) = filtered.map_or(quasi_steady, |w| w.inductions(vx, vy, MIN_VELOCITY));
+    // The loss factor F at the solved φ is the root's evaluation's (the reflections keep
+    // |sin φ|, so it is the physical angle's too): the same bits as evaluating it afresh,
+    // without the exp and acos pair; 1 without induction (a = 0 there, which the correction
+    // leaves at 0).
     let skewed = skew.map_or(a, |skew| {
         skew::skewed_induction(
             a,
             skew.angle,
             element.r / rotor.tip_radius,
-            loss,
+            induction.loss,
             skew.azimuth_from_downwind,
         )
     });
