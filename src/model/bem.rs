@@ -825,8 +825,7 @@ fn solve_element_from(
     let (a, phi, (cl, cd)) = if (skewed, a_prime) == quasi_steady {
         (skewed, phi, induction.lift_drag)
     } else {
-        let triangle = |a: f64, a_prime: f64| (vx * (1.0 - a)).atan2(vy * (1.0 + a_prime));
-        let phi = phi + (triangle(skewed, a_prime) - triangle(quasi_steady.0, quasi_steady.1));
+        let phi = phi + triangle_change(vx, vy, quasi_steady, (skewed, a_prime));
         let c = lookup.coefficients(phi - theta);
         (skewed, phi, (c.cl, c.cd))
     };
@@ -866,6 +865,23 @@ fn solve_element_from(
             vx,
             vy,
         ),
+    }
+}
+
+/// The change of the velocity triangle's angle atan2(V_x (1 − a), V_y (1 + a′)) from the
+/// inductions (a, a′) = `from` to `to`. Where both sides V_y (1 + a′) are positive both
+/// angles lie in (−π/2, π/2), so their difference lies in (−π, π) and is the angle of
+/// z_to · conj(z_from), z = V_y (1 + a′) + i V_x (1 − a): one `atan2` instead of two, which
+/// differs from the two angles' difference by rounding only (the cross product's error,
+/// ≲ 2ε |z_to| |z_from|, is ≲ 2ε rad of the angle, as each `atan2`'s half-ulp of an angle
+/// ≲ π/2). Elsewhere (V_y < 0: the angles straddle ±π) the two angles' difference.
+fn triangle_change(vx: f64, vy: f64, from: (f64, f64), to: (f64, f64)) -> f64 {
+    let (x_from, y_from) = (vy * (1.0 + from.1), vx * (1.0 - from.0));
+    let (x_to, y_to) = (vy * (1.0 + to.1), vx * (1.0 - to.0));
+    if x_from > 0.0 && x_to > 0.0 {
+        (y_to * x_from - x_to * y_from).atan2(x_to * x_from + y_to * y_from)
+    } else {
+        y_to.atan2(x_to) - y_from.atan2(x_from)
     }
 }
 
