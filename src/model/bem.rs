@@ -710,8 +710,9 @@ pub fn solve_element(
 struct ElementSkew {
     /// The rotor's skew angle χ₀, rad.
     angle: f64,
-    /// The element's azimuth from the most downwind blade position, ψ − ψ_dw, rad.
-    azimuth_from_downwind: f64,
+    /// The cosine of the element's azimuth from the most downwind blade position,
+    /// cos(ψ − ψ_dw): its blade's, taken once per blade.
+    cos_azimuth_from_downwind: f64,
 }
 
 /// The rotor's skew angle χ₀ and downwind azimuth ψ_dw (body frame, [`crate::model::skew`])
@@ -811,7 +812,7 @@ fn solve_element_from(
             skew.angle,
             element.r / rotor.tip_radius,
             induction.loss,
-            skew.azimuth_from_downwind,
+            skew.cos_azimuth_from_downwind,
         )
     });
     // As AeroDyn 15 (`BEMT_CalcOutput`: `ComputePhiFromInductions` after
@@ -1050,6 +1051,10 @@ pub fn rotor_loads_with_states(
         let psi = state.azimuth + 2.0 * PI * blade as f64 / rotor.num_blades as f64;
         let axes = rotor.blade_axes(psi);
         let spin = xs.cross(&axes.span) * state.speed;
+        let element_skew = skew.map(|(angle, downwind)| ElementSkew {
+            angle,
+            cos_azimuth_from_downwind: (psi - downwind).cos(),
+        });
         for (i, element) in rotor.elements.iter().enumerate() {
             let deflection = states.deflection.map(|d| d[blade * n + i]);
             let arm = match deflection {
@@ -1081,10 +1086,6 @@ pub fn rotor_loads_with_states(
                 index: Some(&out.polar_indices[element.polar]),
             };
             let previous = warm.then_some(&out.elements[blade * n + i]);
-            let element_skew = skew.map(|(angle, downwind)| ElementSkew {
-                angle,
-                azimuth_from_downwind: psi - downwind,
-            });
             let sol = solve_element_from(rotor, element, lookup, &inputs, previous, element_skew);
             let f = (axes.normal * sol.normal_force + axes.tangential * sol.tangential_force)
                 * element.dr;

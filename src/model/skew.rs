@@ -65,13 +65,14 @@ pub fn wake_skew(skew: f64, axial_induction: f64) -> f64 {
 }
 
 /// The corrected axial induction a_skew (module doc). `skew` is χ₀; `loss` is F;
-/// `azimuth_from_downwind` is ψ − ψ_dw. χ₀ = 0 returns `axial_induction` unchanged.
+/// `cos_azimuth_from_downwind` is cos(ψ − ψ_dw) (taken by the caller, once per blade).
+/// χ₀ = 0 returns `axial_induction` unchanged.
 pub fn skewed_induction(
     axial_induction: f64,
     skew: f64,
     span_ratio: f64,
     loss: f64,
-    azimuth_from_downwind: f64,
+    cos_azimuth_from_downwind: f64,
 ) -> f64 {
     let chi = wake_skew(skew.abs(), axial_induction);
     let tan_half = if chi > FRAC_PI_2 {
@@ -79,8 +80,7 @@ pub fn skewed_induction(
     } else {
         (0.5 * chi).tan()
     };
-    axial_induction
-        * (1.0 + PITT_PETERS * loss * tan_half * span_ratio * azimuth_from_downwind.cos())
+    axial_induction * (1.0 + PITT_PETERS * loss * tan_half * span_ratio * cos_azimuth_from_downwind)
 }
 
 #[cfg(test)]
@@ -99,7 +99,7 @@ mod tests {
     #[test]
     fn large_wake_skew_holds_tan_at_one() {
         // χ₀ = 80°, a = 0.4: χ = 1.24 · 80° > 90°, so tan(χ/2) → 1.
-        let a = skewed_induction(0.4, 80f64.to_radians(), 1.0, 1.0, 0.0);
+        let a = skewed_induction(0.4, 80f64.to_radians(), 1.0, 1.0, 1.0);
         assert!((a - 0.4 * (1.0 + PITT_PETERS)).abs() < 1e-15);
     }
 }
