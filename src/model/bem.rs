@@ -875,14 +875,34 @@ fn solve_element_from(
 /// z_to · conj(z_from), z = V_y (1 + a′) + i V_x (1 − a): one `atan2` instead of two, which
 /// differs from the two angles' difference by rounding only (the cross product's error,
 /// ≲ 2ε |z_to| |z_from|, is ≲ 2ε rad of the angle, as each `atan2`'s half-ulp of an angle
-/// ≲ π/2). Elsewhere (V_y < 0: the angles straddle ±π) the two angles' difference.
+/// ≲ π/2), and that angle is [`small_angle`]'s. Elsewhere (V_y < 0: the angles straddle
+/// ±π) the two angles' difference.
 fn triangle_change(vx: f64, vy: f64, from: (f64, f64), to: (f64, f64)) -> f64 {
     let (x_from, y_from) = (vy * (1.0 + from.1), vx * (1.0 - from.0));
     let (x_to, y_to) = (vy * (1.0 + to.1), vx * (1.0 - to.0));
     if x_from > 0.0 && x_to > 0.0 {
-        (y_to * x_from - x_to * y_from).atan2(x_to * x_from + y_to * y_from)
+        small_angle(y_to * x_from - x_to * y_from, x_to * x_from + y_to * y_from)
     } else {
         y_to.atan2(x_to) - y_from.atan2(x_from)
+    }
+}
+
+/// The largest |y|/x at which [`small_angle`] takes the series.
+const SMALL_ANGLE_RATIO: f64 = 0.01;
+
+/// `atan2(y, x)`, by the series t − t³/3 + t⁵/5 − t⁷/7 of atan t, t = y/x, where x > 0 and
+/// |t| ≤ [`SMALL_ANGLE_RATIO`]: the first term left out, t⁹/9, is below 0.07 ulp of t
+/// there (1.1e-19 against ulp(0.01) = 1.7e-18, and it falls as t⁸ relative to t), so the
+/// series is within the roundings of its few operations (≲ 1 ulp, as `atan2`'s own) for a
+/// fraction of `atan2`'s instructions (the skewed wake's change of the velocity triangle,
+/// ≲ 0.01 rad, is one per element). Else `atan2` itself.
+fn small_angle(y: f64, x: f64) -> f64 {
+    if x > 0.0 && y.abs() <= SMALL_ANGLE_RATIO * x {
+        let t = y / x;
+        let t2 = t * t;
+        t * (1.0 - t2 * (1.0 / 3.0 - t2 * (1.0 / 5.0 - t2 * (1.0 / 7.0))))
+    } else {
+        y.atan2(x)
     }
 }
 
@@ -1165,6 +1185,26 @@ mod tests {
         let root = brent(f, f(0.0), f(1.0));
         assert!((root.phi - 0.739_085_133_215_160_6).abs() < 1e-10);
         assert!(root.bracket <= PHI_TOLERANCE);
+    }
+
+    #[test]
+    fn small_angle_is_atan2_to_round_off() {
+        // Over the series' range and past it (where atan2 itself is taken), both signs,
+        // against libm's atan2: within 2 ulp of the angle.
+        for k in -2000..=2000 {
+            let t = f64::from(k) * 1e-5 * (1.0 + 1e-3 * f64::from(k % 7));
+            for x in [1e-3, 0.7, 9.0] {
+                let (y, exact) = (t * x, (t * x).atan2(x));
+                let error = (small_angle(y, x) - exact).abs();
+                assert!(
+                    error <= 2.0 * f64::EPSILON * exact.abs(),
+                    "t {t}, x {x}: {error:e}"
+                );
+            }
+        }
+        // Not x > 0: atan2's quadrants.
+        assert_eq!(small_angle(1e-4, -1.0), 1e-4f64.atan2(-1.0));
+        assert_eq!(small_angle(0.0, 0.0), 0.0);
     }
 
     #[test]
