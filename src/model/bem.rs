@@ -284,6 +284,11 @@ pub struct ElementSolution {
     /// dR/dφ of the solve's reflected residual at its root (0 where unknown), from which the
     /// next warm start takes its first bracket ([`warm_inflow_angle`]).
     slope: f64,
+    /// The solve's physical root φ (before the skewed-wake and dynamic-inflow changes) and
+    /// (cos φ, sin φ) there ((0, 0) where not at hand): the next warm start's centre
+    /// ([`predicted_root`]).
+    root_phi: f64,
+    root_direction: (f64, f64),
 }
 
 /// Aerodynamic loads of the whole rotor.
@@ -782,16 +787,20 @@ fn solve_element_from(
         (phi, root)
     } else {
         let section = Section::new(rotor, element, lookup, theta, vx, vy);
-        // The warm start's centre: at a converged root φ = atan2(V_x (1 − a), V_y (1 + a′)),
-        // so the triangle's angle with the previous solve's inductions moves the previous root
-        // with this call's V_x, V_y and leaves the solve only the inductions' change.
         let root = previous
             .and_then(|p| {
-                let predicted = (vx * (1.0 - p.quasi_steady_a)).atan2(vy * (1.0 + p.a_prime));
+                let predicted = predicted_root(p, vx, vy);
                 warm_inflow_angle(&section, section.physical_phi(predicted), p.slope)
             })
             .unwrap_or_else(|| solve_inflow_angle(&section));
         (section.physical_phi(root.phi), root)
+    };
+    // The root's direction (cos φ, sin φ) for the next warm start, where the root's
+    // evaluation has its sine and cosine (φ is the reflected root: V_x, V_y > 0).
+    let (root_phi, root_direction) = if phi.to_bits() == root.phi.to_bits() {
+        (phi, (root.at.sin_cos.1, root.at.sin_cos.0))
+    } else {
+        (phi, (0.0, 0.0))
     };
     let induction = root.at;
     let a = induction
@@ -850,6 +859,8 @@ fn solve_element_from(
     let q = 0.5 * air_density * w * w * element.chord;
     ElementSolution {
         phi,
+        root_phi,
+        root_direction,
         alpha,
         a,
         a_prime,
@@ -878,13 +889,35 @@ fn solve_element_from(
 /// ≲ π/2), and that angle is [`small_angle`]'s. Elsewhere (V_y < 0: the angles straddle
 /// ±π) the two angles' difference.
 fn triangle_change(vx: f64, vy: f64, from: (f64, f64), to: (f64, f64)) -> f64 {
-    let (x_from, y_from) = (vy * (1.0 + from.1), vx * (1.0 - from.0));
-    let (x_to, y_to) = (vy * (1.0 + to.1), vx * (1.0 - to.0));
-    if x_from > 0.0 && x_to > 0.0 {
-        small_angle(y_to * x_from - x_to * y_from, x_to * x_from + y_to * y_from)
-    } else {
-        y_to.atan2(x_to) - y_from.atan2(x_from)
-    }
+    let (from, to) = (triangle(vx, vy, from), triangle(vx, vy, to));
+    angle_between(from, to).unwrap_or_else(|| to.1.atan2(to.0) - from.1.atan2(from.0))
+}
+
+/// The velocity triangle's sides z = (V_y (1 + a′), V_x (1 − a)) at the inductions (a, a′).
+fn triangle(vx: f64, vy: f64, (a, a_prime): (f64, f64)) -> (f64, f64) {
+    (vy * (1.0 + a_prime), vx * (1.0 - a))
+}
+
+/// The angle from `from` to `to` (x, y), i.e. of z_to · conj(z_from) by [`small_angle`],
+/// where both x are positive ([`triangle_change`] says why that is their angles' difference);
+/// `None` elsewhere.
+fn angle_between(from: (f64, f64), to: (f64, f64)) -> Option<f64> {
+    (from.0 > 0.0 && to.0 > 0.0)
+        .then(|| small_angle(to.1 * from.0 - to.0 * from.1, to.0 * from.0 + to.1 * from.1))
+}
+
+/// The warm start's centre for this call's V_x, V_y from the previous solution `p`: at a
+/// converged root φ = atan2(V_x (1 − a), V_y (1 + a′)), so the triangle's angle with the
+/// previous solve's inductions moves the previous root with this call's V_x, V_y and leaves
+/// the solve only the inductions' change (the angle is one step of the fixed-point iteration
+/// from the previous root, closer to the new root than that root). It is taken as the
+/// previous root turned by the small angle from its direction to the triangle
+/// ([`angle_between`]: no `atan2` where that is ≤ 0.01 rad, the usual step), else as the
+/// triangle's `atan2`.
+fn predicted_root(p: &ElementSolution, vx: f64, vy: f64) -> f64 {
+    let now = triangle(vx, vy, (p.quasi_steady_a, p.a_prime));
+    angle_between(p.root_direction, now)
+        .map_or_else(|| now.1.atan2(now.0), |turn| p.root_phi + turn)
 }
 
 /// The largest |y|/x at which [`small_angle`] takes the series.
