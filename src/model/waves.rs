@@ -537,13 +537,15 @@ impl Sea {
             };
             let mut groups = self.components.chunks_exact(GROUP);
             let mut terms = self.derived.terms.chunks_exact(GROUP);
-            for (group, terms) in (&mut groups).zip(&mut terms) {
+            let lanes = &self.derived.coefficients;
+            for ((group, terms), k) in (&mut groups).zip(&mut terms).zip(lanes) {
                 let group: &[WaveComponent; GROUP] = group.try_into().expect("chunks_exact");
                 let terms: &[Terms; GROUP] = terms.try_into().expect("chunks_exact");
-                self.add_group(group, terms, line, t, &runs[..count], &mut sums);
+                self.add_group(group, terms, k, line, t, &runs[..count], &mut sums);
             }
             for (c, w) in groups.remainder().iter().zip(terms.remainder()) {
-                self.add_group(&[*c], &[*w], line, t, &runs[..count], &mut sums);
+                let k = Coefficients::of(&[*w]);
+                self.add_group(&[*c], &[*w], &k, line, t, &runs[..count], &mut sums);
             }
             for (o, sum) in out[start..next].iter_mut().zip(sums.lanes.iter()) {
                 let total = sum.map(tree_sum);
@@ -554,8 +556,8 @@ impl Sea {
         }
     }
 
-    /// Adds the components of `group`, whose constants are `terms`, along `runs` of `line`
-    /// to `sums` (see [`Sea::kinematics_along`]). Their recurrences are independent, so a
+    /// Adds the components of `group`, whose constants are `terms` (amplitudes `coefficients`),
+    /// along `runs` of `line` to `sums` (see [`Sea::kinematics_along`]). Their recurrences are independent, so a
     /// group of [`GROUP`] runs side by side and hides their latency; each lane's terms join
     /// that lane's running sums at each point, which are summed across lanes once all groups
     /// are in.
@@ -564,16 +566,19 @@ impl Sea {
         &self,
         group: &[WaveComponent; N],
         terms: &[Terms; N],
+        coefficients: &Coefficients<N>,
         line: &Line,
         t: f64,
         runs: &[Run],
         sums: &mut Sums,
     ) {
         let Line { origin, axis, s } = *line;
-        let coefficients = Coefficients::of(terms);
         // dθ/ds = k (axis · d̂) and d(kz)/ds = k axis_z along this line.
         let rate_phase = terms.map(|w| w.k * (w.heading.1 * axis.x + w.heading.0 * axis.y));
         let rate_depth = terms.map(|w| w.k * axis.z);
+        // k(z + h) rises with k where z + h ≥ 0 (and rounding keeps that order), and no k
+        // passes the deep-water test elsewhere: the group's least k decides for all of it.
+        let least_k = terms.iter().map(|w| w.k).fold(f64::INFINITY, f64::min);
         for run in runs {
             let p = origin + s[run.first] * axis;
             let up = exp(&terms.map(|w| w.k * (p.z + self.depth) - w.kh));
@@ -582,9 +587,7 @@ impl Sea {
                 continue;
             }
             let deepest = p.z + (len - 1) as f64 * run.ds * axis.z;
-            let deep = terms
-                .iter()
-                .all(|w| w.k * (deepest + self.depth) >= DEEP_WATER_EXPONENT);
+            let deep = least_k * (deepest + self.depth) >= DEEP_WATER_EXPONENT;
             let theta = std::array::from_fn(|i| {
                 let (dsin, dcos) = terms[i].heading;
                 phase(&group[i], dcos * p.x + dsin * p.y, t)
@@ -598,9 +601,9 @@ impl Sea {
             let mut lanes = Walk::new(terms, &up, &angle, &step_angle, &step_up);
             let run = Run { len, ..*run };
             if deep {
-                lanes.walk::<true>(&coefficients, &run, sums);
+                lanes.walk::<true>(coefficients, &run, sums);
             } else {
-                lanes.walk::<false>(&coefficients, &run, sums);
+                lanes.walk::<false>(coefficients, &run, sums);
             }
         }
     }
@@ -765,10 +768,12 @@ impl Headings {
 }
 
 /// What [`Sea::kinematics_along`] needs of the sea alone, derived once by [`Sea::new`]: each
-/// component's [`Terms`] and the [`Scales`] of the skipped-term bound.
+/// component's [`Terms`], each full group's amplitudes lane by lane (gathered from the terms
+/// once, not per group and call) and the [`Scales`] of the skipped-term bound.
 #[derive(Debug, Clone, Default)]
 struct Derived {
     terms: Vec<Terms>,
+    coefficients: Vec<Coefficients<GROUP>>,
     scales: Scales,
 }
 
@@ -776,12 +781,20 @@ impl Derived {
     fn of(sea: &Sea) -> Self {
         let scales = Scales::of(sea);
         let mut headings = Headings::default();
-        let terms = sea
+        let terms: Vec<Terms> = sea
             .components
             .iter()
             .map(|c| Terms::new(sea, c, headings.of(c.direction), &scales))
             .collect();
-        Self { terms, scales }
+        let coefficients = terms
+            .chunks_exact(GROUP)
+            .map(|g| Coefficients::of(g.try_into().expect("chunks_exact")))
+            .collect();
+        Self {
+            terms,
+            coefficients,
+            scales,
+        }
     }
 }
 
@@ -848,6 +861,7 @@ impl Terms {
 }
 
 /// The amplitudes of a group's [`Terms`], lane by lane, in the order of [`SUMS`].
+#[derive(Debug, Clone)]
 struct Coefficients<const N: usize>([[f64; N]; SUMS]);
 
 impl<const N: usize> Coefficients<N> {
