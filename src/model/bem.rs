@@ -145,10 +145,15 @@
 //!   the innermost elements) `acos(e⁻ˣ)` is `π/2` to the last bit, so its `exp` and `acos`
 //!   are skipped (`SATURATED_LOSS_EXPONENT` has the proof); the polar look-up's angle wrap
 //!   skips its `fmod` when the angle is already in range. Both bit-identical.
+//! - **No transcendental twice.** The skewed-wake correction takes F from the root's
+//!   evaluation ([`Induction`] carries it) and cos(ψ − ψ_dw) once per blade (bit-identical);
+//!   the triangle's change and the warm start's centre are small turns of a known angle,
+//!   taken by atan's series ([`small_angle`], round-off) where they are ≤ 0.01 rad: the
+//!   three `atan2` per element of the two (one for the centre, two for the correction) go.
 //!
-//! Prandtl's `exp`/`acos` are otherwise kept exact. The floor that remains is ≈ 5
+//! Prandtl's `exp`/`acos` are otherwise kept exact. The floor that remains is ≈ 4
 //! evaluations per element, each with one `sin_cos`, one `exp` and one `acos`
-//! (BENCHMARKS.md: 5.4 per element in the design case).
+//! (BENCHMARKS.md: ≈ 3.8 per element in the design case, "The design case, fourth step").
 
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
