@@ -541,11 +541,18 @@ impl Sea {
             for ((group, terms), k) in (&mut groups).zip(&mut terms).zip(lanes) {
                 let group: &[WaveComponent; GROUP] = group.try_into().expect("chunks_exact");
                 let terms: &[Terms; GROUP] = terms.try_into().expect("chunks_exact");
-                self.add_group(group, terms, k, line, t, &runs[..count], &mut sums);
+                let constants = GroupConstants {
+                    terms,
+                    coefficients: k,
+                };
+                self.add_group(group, constants, line, t, &runs[..count], &mut sums);
             }
             for (c, w) in groups.remainder().iter().zip(terms.remainder()) {
-                let k = Coefficients::of(&[*w]);
-                self.add_group(&[*c], &[*w], &k, line, t, &runs[..count], &mut sums);
+                let constants = GroupConstants {
+                    terms: &[*w],
+                    coefficients: &Coefficients::of(&[*w]),
+                };
+                self.add_group(&[*c], constants, line, t, &runs[..count], &mut sums);
             }
             for (o, sum) in out[start..next].iter_mut().zip(sums.lanes.iter()) {
                 let total = sum.map(tree_sum);
@@ -556,8 +563,8 @@ impl Sea {
         }
     }
 
-    /// Adds the components of `group`, whose constants are `terms` (amplitudes `coefficients`),
-    /// along `runs` of `line` to `sums` (see [`Sea::kinematics_along`]). Their recurrences are independent, so a
+    /// Adds the components of `group`, whose constants are `constants`, along `runs` of `line`
+    /// to `sums` (see [`Sea::kinematics_along`]). Their recurrences are independent, so a
     /// group of [`GROUP`] runs side by side and hides their latency; each lane's terms join
     /// that lane's running sums at each point, which are summed across lanes once all groups
     /// are in.
@@ -565,13 +572,16 @@ impl Sea {
     fn add_group<const N: usize>(
         &self,
         group: &[WaveComponent; N],
-        terms: &[Terms; N],
-        coefficients: &Coefficients<N>,
+        constants: GroupConstants<N>,
         line: &Line,
         t: f64,
         runs: &[Run],
         sums: &mut Sums,
     ) {
+        let GroupConstants {
+            terms,
+            coefficients,
+        } = constants;
         let Line { origin, axis, s } = *line;
         // dθ/ds = k (axis · d̂) and d(kz)/ds = k axis_z along this line.
         let rate_phase = terms.map(|w| w.k * (w.heading.1 * axis.x + w.heading.0 * axis.y));
@@ -858,6 +868,13 @@ impl Terms {
             weight,
         }
     }
+}
+
+/// A group's [`Terms`] and their amplitudes lane by lane.
+#[derive(Clone, Copy)]
+struct GroupConstants<'a, const N: usize> {
+    terms: &'a [Terms; N],
+    coefficients: &'a Coefficients<N>,
 }
 
 /// The amplitudes of a group's [`Terms`], lane by lane, in the order of [`SUMS`].
