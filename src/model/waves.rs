@@ -692,6 +692,11 @@ fn visited<const N: usize>(
     if bound <= budget {
         return 0;
     }
+    // One point (the keel, a cut waterline strip: most runs) is visited whatever the decay:
+    // below, `steps as usize + 1` is 1 for every steps < 1, NaN and −∞ included.
+    if run.len == 1 {
+        return 1;
+    }
     // Per step z falls by −axis_z Δs ≥ 0 (runs go down), so each e^{kz} shrinks by at
     // least e^{−k_min (−axis_z Δs)}.
     let decay = rate_depth
