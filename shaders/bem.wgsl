@@ -691,19 +691,21 @@ fn blade_axes_of(input: BemInput, blade: u32) -> BladeAxes {
 // Element `i` of the blade with `axes`: it sees the free stream at its own inertial position
 // (`free_stream`, which the entry point defines: the sheared profile, or the field where the
 // simulation kernel has one, src/model/wind.rs `FreeStream::velocity_at`) minus its
-// velocity from platform motion and rotor rotation. Returns its solution (warm-started from
+// velocity from platform motion and rotor rotation, at its deflected position with its
+// deflection velocity in the relative wind (`deflection`: the flexible blades' aeroelastic
+// coupling, src/model/bem.rs `rotor_loads_with_states`; zero for rigid blades). Returns its solution (warm-started from
 // `previous` when `warm`, with the filter states `filtered` under BEM_DYNAMIC_INFLOW and the
 // HGM states `foil` under BEM_UNSTEADY_AIRFOIL); its force over the element, body axes, is
 // `element_force`.
-fn element_load(input: BemInput, frame: RotorFrame, axes: BladeAxes, i: u32, previous: f32, warm: bool, filtered: InflowState, foil: HgmState) -> ElementSolve {
+fn element_load(input: BemInput, frame: RotorFrame, axes: BladeAxes, i: u32, previous: f32, warm: bool, filtered: InflowState, foil: HgmState, deflection: ElementDeflection) -> ElementSolve {
     let element = elements[i];
-    let p = bem.apex.xyz + axes.span * element.r;
+    let p = bem.apex.xyz + axes.span * element.r + deflection.offset;
     let arm = frame.rot * p;
     let wind = free_stream(input.inflow, input.pose.translation.xyz + arm);
     let disturbed = tower_disturbed_wind(input, frame, p, wind);
     let point_velocity = input.velocity.xyz + cross(input.angular_velocity.xyz, arm);
     let spin = cross(frame.xs, axes.span) * input.rotor.speed;
-    let v_rel = frame.to_body * (disturbed - point_velocity) - spin * element.r;
+    let v_rel = frame.to_body * (disturbed - point_velocity) - spin * element.r - deflection.velocity;
     let vx = dot(v_rel, axes.normal);
     let vy = -dot(v_rel, axes.tangential);
     let skew = vec2<f32>(frame.skew, axes.azimuth - frame.downwind);
@@ -722,6 +724,9 @@ struct RotorLoads {
     out: BemOutput,
     root_normal: f32,
     root_tangential: f32,
+    // `RotorSum`'s under BEM_FLEXIBLE_BLADES.
+    modal: mat3x3<f32>,
+    root_deflection: vec3<f32>,
 }
 
 // The sums over a share of a rotor's elements (`rotor_sum`): force and moment about the
@@ -741,6 +746,11 @@ struct RotorSum {
     not_converged: u32,
     disc_axial_induction: f32,
     disc_normal_speed: f32,
+    // Under BEM_FLEXIBLE_BLADES: column k blade k's modal aerodynamic forces
+    // Σ_e dr s_m(e)·f_e (blade.wgsl `blade_generalised_forces`' Q_m), and blade 1's
+    // Σ_e u_e × f_e dr of its deflected elements (src/cpu/mod.rs `flexible_root_moments`).
+    modal: mat3x3<f32>,
+    root_deflection: vec3<f32>,
 }
 
 fn rotor_sum_add(a: RotorSum, b: RotorSum) -> RotorSum {
@@ -756,6 +766,8 @@ fn rotor_sum_add(a: RotorSum, b: RotorSum) -> RotorSum {
         a.not_converged + b.not_converged,
         a.disc_axial_induction + b.disc_axial_induction,
         a.disc_normal_speed + b.disc_normal_speed,
+        a.modal + b.modal,
+        a.root_deflection + b.root_deflection,
     );
 }
 
@@ -768,11 +780,12 @@ fn rotor_sum_add(a: RotorSum, b: RotorSum) -> RotorSum {
 // x + h k_prev (dynamic_inflow.wgsl) and each element's W_qs goes to `aero`; under
 // BEM_UNSTEADY_AIRFOIL they use the HGM states at that stage and each element's α and W go
 // to `aero` (unsteady_airfoil.wgsl).
-fn rotor_sum(input: BemInput, r: u32, warm: bool, first: u32, stride: u32, h: f32) -> RotorSum {
+fn rotor_sum(input: BemInput, r: u32, warm: bool, first: u32, stride: u32, h: f32, blades: BladeStates) -> RotorSum {
     let frame = rotor_frame(input);
     let n = bem.blades * bem.elements;
     let dynamic = (bem.flags & BEM_DYNAMIC_INFLOW) != 0u;
     let unsteady = (bem.flags & BEM_UNSTEADY_AIRFOIL) != 0u;
+    let flexible = (bem.flags & BEM_FLEXIBLE_BLADES) != 0u;
     var sum: RotorSum;
     for (var k = first; k < n; k += stride) {
         let blade = k / bem.elements;
@@ -787,7 +800,13 @@ fn rotor_sum(input: BemInput, r: u32, warm: bool, first: u32, stride: u32, h: f3
         if unsteady {
             foil = hgm_state(aero_stage_state(r, k, BEM_UNSTEADY_AIRFOIL, h, n));
         }
-        let solve = element_load(input, frame, axes, i, bem_phi[slot], warm, filtered, foil);
+        var shapes: mat3x3<f32>;
+        var deflection: ElementDeflection;
+        if flexible {
+            shapes = element_shapes(blade_frame(axes, input.rotor.pitch), elements[i]);
+            deflection = ElementDeflection(shapes * blades.q[blade], shapes * blades.rate[blade]);
+        }
+        let solve = element_load(input, frame, axes, i, bem_phi[slot], warm, filtered, foil, deflection);
         let sol = solve.out;
         bem_phi[slot] = sol.phi;
         if unsteady {
@@ -800,11 +819,18 @@ fn rotor_sum(input: BemInput, r: u32, warm: bool, first: u32, stride: u32, h: f3
         }
         let element = elements[i];
         let f = element_force(axes, sol, element.dr);
-        let p = bem.apex.xyz + axes.span * element.r;
+        let from_apex = axes.span * element.r + deflection.offset;
+        let p = bem.apex.xyz + from_apex;
         sum.force += f;
         sum.moment += cross(p, f);
         sum.thrust += dot(f, frame.xs);
-        sum.torque += dot(cross(axes.span * element.r, f), frame.xs);
+        sum.torque += dot(cross(from_apex, f), frame.xs);
+        if flexible {
+            sum.modal[blade] += transpose(shapes) * f;
+            if blade == 0u {
+                sum.root_deflection += cross(deflection.offset, f);
+            }
+        }
         if blade == 0u {
             let arm = (element.r - bem.hub_radius) * element.dr;
             sum.root_normal += arm * sol.normal_force;
@@ -833,6 +859,8 @@ fn rotor_total(input: BemInput, sum: RotorSum) -> RotorLoads {
     loads.out.not_converged = sum.not_converged;
     loads.root_normal = sum.root_normal;
     loads.root_tangential = sum.root_tangential;
+    loads.modal = sum.modal;
+    loads.root_deflection = sum.root_deflection;
     return loads;
 }
 
@@ -840,5 +868,5 @@ fn rotor_total(input: BemInput, sum: RotorSum) -> RotorLoads {
 // summed into thrust and torque about x_s and into the wrench about the displaced PRP in
 // inertial axes.
 fn rotor_loads(input: BemInput, r: u32, warm: bool) -> RotorLoads {
-    return rotor_total(input, rotor_sum(input, r, warm, 0u, 1u, 0.0));
+    return rotor_total(input, rotor_sum(input, r, warm, 0u, 1u, 0.0, BladeStates()));
 }

@@ -236,6 +236,9 @@ struct BladeElementGpu {
     _pad0: u32,
     _pad1: u32,
     _pad2: u32,
+    // The flexible blades' twisted shapes at the element: (Phi, Psi) of flap 1 and flap 2,
+    // then of edge 1 (zero for rigid blades).
+    shapes: array<vec4<f32>, 2>,
 }
 
 // Where one polar's rows and its uniform-bin index lie in the shared tables.
@@ -409,6 +412,27 @@ struct SimParams {
     torsion_damping: f32,
     generator_inertia: f32,
     tower: TowerGpu,
+    blades: BladesGpu,
+}
+
+// The flexible blades (src/model/structure/blade.rs `FlexibleBlades`, src/gpu/layout.rs
+// `BladesGpu`): 3 x 3 matrices over (flap 1, flap 2, edge 1) as columns, per-mode (Phi, Psi)
+// pairs one vec4 per mode (x Phi, y Psi); all zero for rigid blades.
+struct BladesGpu {
+    enabled: u32,
+    num_blades: u32,
+    _pad0: u32,
+    _pad1: u32,
+    shaft: vec4<f32>,
+    mass: array<vec4<f32>, 3>,
+    stiffness: array<vec4<f32>, 3>,
+    damping: array<vec4<f32>, 3>,
+    centrifugal: array<vec4<f32>, 3>,
+    gravity_axial: array<vec4<f32>, 3>,
+    products: array<vec4<f32>, 9>,
+    first: array<vec4<f32>, 3>,
+    moment: array<vec4<f32>, 3>,
+    tip: array<vec4<f32>, 3>,
 }
 
 // The flexible tower (src/model/structure/tower.rs `FlexibleTower`, src/gpu/layout.rs
@@ -433,7 +457,8 @@ struct TowerGpu {
     damping: array<vec4<f32>, 4>,
 }
 
-// The 24 continuous states (src/model/coupled.rs `State`), w components unused.
+// The mechanical and the blades' continuous states (src/model/coupled.rs `State`), w
+// components unused.
 struct StateGpu {
     position: vec4<f32>,
     angles: vec4<f32>,
@@ -447,6 +472,10 @@ struct StateGpu {
     // Tower modal coordinates FA1, FA2, SS1, SS2 (m) and their rates.
     tower: vec4<f32>,
     tower_rate: vec4<f32>,
+    // Blade k's modal coordinates flap 1, flap 2, edge 1 (xyz, m) and their rates; zero for
+    // rigid blades.
+    blade: array<vec4<f32>, 3>,
+    blade_rate: array<vec4<f32>, 3>,
 }
 
 // One realisation's progress, kept between dispatches: the state at the start of the step,

@@ -3,8 +3,13 @@
 // rotor-speed DOF). Every load model is called as on the CPU and in the same order: rotor
 // (bem.wgsl), mooring (catenary.wgsl), Morison with waves (morison.wgsl, waves.wgsl),
 // hydrostatics (hydrostatics.wgsl), OC3's additional loads, gravity and the rigid-body terms
-// (rigid_body.wgsl), the flexible tower's (tower.wgsl). Differences from the CPU:
-// - the rotor is never locked (the GPU runs ensembles; free decays run on the CPU);
+// (rigid_body.wgsl), the flexible tower's (tower.wgsl), the flexible blades' (blade.wgsl: with
+// them on, one 20 x 20 solve over the platform, the tower, the blades and the rotor's spin,
+// `spin_system`, as the CPU's `blade_accelerations`; with them off the 10 x 10 Cholesky
+// solve, unchanged). Differences from the CPU:
+// - the rotor is never locked (the GPU runs ensembles; free decays run on the CPU), so the
+//   blades' solve always has the spin's row, and it is Gaussian elimination with partial
+//   pivoting whether the tower is flexible (the CPU's LU) or not (the CPU's Cholesky);
 // - time comes twice: `time` (step · τ + remainder, τ = dt/2) for the wave phases, `t` in f32
 //   seconds for the wind record (its error, ulp(t) times the wind's slope, is below 1e-4 m/s).
 // The simulation parameters are in the model group.
@@ -24,6 +29,8 @@ struct Derivative {
     acceleration: vec3<f32>,
     angular_acceleration: vec3<f32>,
     tower_acceleration: vec4<f32>,
+    // Column k blade k's modal accelerations (zero for rigid blades).
+    blade_acceleration: mat3x3<f32>,
     rotor_acceleration: f32,
     generator_acceleration: f32,
     hub_speed: f32,
@@ -95,7 +102,7 @@ fn morison_input(x: StateGpu, time: Time) -> MorisonInput {
 fn partial_loads(r: u32, time: Time, t: f32, x: StateGpu, cmd: Commands, first: u32, stride: u32, h: f32) -> Loads {
     let input = bem_input(r, t, x, cmd);
     return Loads(
-        rotor_sum(input, r, true, first, stride, h),
+        rotor_sum(input, r, true, first, stride, h, blade_states(x)),
         mooring_sum(r, pose_of(x), true, first, stride),
         morison_sum(morison_frame(morison_input(x, time), r), first, stride),
     );
@@ -176,20 +183,56 @@ fn derivative(r: u32, time: Time, t: f32, x: StateGpu, cmd: Commands, parts: Loa
         let shaft_moment = gyroscopic + shaft * spin.y;
         modal = tower_forces(rotor, shaft_moment, rot, omega, x.tower) + tower_restoring(x);
     }
-    let b = array<f32, SYSTEM_DOFS>(
-        loads.force.x, loads.force.y, loads.force.z,
-        loads.moment.x, loads.moment.y, loads.moment.z,
-        modal.x, modal.y, modal.z, modal.w,
-    );
-    let solved = cholesky_solve(system_matrix(mass, rot), b);
-    if !solved.ok {
-        ev.cause = SIM_CAUSE_SINGULAR;
-        return ev;
+    if sim.blades.enabled != 0u {
+        let terms = blade_terms(input, rot, x, ev.rotor.modal);
+        loads.moment += cross(rot * terms.shift, vec3<f32>(0.0, 0.0, -sim.gravity));
+        // The spin equation `J Ω̇ = torque` of `shaft_accelerations`, now with the edges'
+        // inertia on it; the platform keeps that solve's spin-up moment (as the CPU).
+        let inertia = select(sim.shaft_inertia, sim.rotor_inertia, sim.torsion != 0u);
+        var b: array<f32, SPIN_DOFS>;
+        let f = array<f32, SYSTEM_DOFS>(
+            loads.force.x, loads.force.y, loads.force.z,
+            loads.moment.x, loads.moment.y, loads.moment.z,
+            modal.x, modal.y, modal.z, modal.w,
+        );
+        for (var i = 0u; i < SYSTEM_DOFS; i++) {
+            b[i] = f[i];
+        }
+        for (var i = 0u; i < BLADE_COORDINATES; i++) {
+            b[SYSTEM_DOFS + i] = terms.forces[i / BLADE_MODES][i % BLADE_MODES];
+        }
+        b[FLEXIBLE_DOFS] = inertia * ev.rotor_acceleration;
+        let solved = lu_solve(spin_system(system_matrix(mass, rot), rot, terms, inertia), b);
+        if !solved.ok {
+            ev.cause = SIM_CAUSE_SINGULAR;
+            return ev;
+        }
+        let a = solved.x;
+        ev.acceleration = vec3<f32>(a[0], a[1], a[2]);
+        ev.angular_acceleration = vec3<f32>(a[3], a[4], a[5]);
+        ev.tower_acceleration = vec4<f32>(a[6], a[7], a[8], a[9]);
+        for (var i = 0u; i < BLADE_COORDINATES; i++) {
+            ev.blade_acceleration[i / BLADE_MODES][i % BLADE_MODES] = a[SYSTEM_DOFS + i];
+        }
+        ev.rotor_acceleration = a[FLEXIBLE_DOFS];
+    } else {
+        let b = array<f32, SYSTEM_DOFS>(
+            loads.force.x, loads.force.y, loads.force.z,
+            loads.moment.x, loads.moment.y, loads.moment.z,
+            modal.x, modal.y, modal.z, modal.w,
+        );
+        let solved = cholesky_solve(system_matrix(mass, rot), b);
+        if !solved.ok {
+            ev.cause = SIM_CAUSE_SINGULAR;
+            return ev;
+        }
+        let a = solved.x;
+        ev.acceleration = vec3<f32>(a[0], a[1], a[2]);
+        ev.angular_acceleration = vec3<f32>(a[3], a[4], a[5]);
+        ev.tower_acceleration = vec4<f32>(a[6], a[7], a[8], a[9]);
     }
-    let a = solved.x;
-    ev.acceleration = vec3<f32>(a[0], a[1], a[2]);
-    ev.angular_acceleration = vec3<f32>(a[3], a[4], a[5]);
-    ev.tower_acceleration = vec4<f32>(a[6], a[7], a[8], a[9]);
+    let q_dot = blade_states(x).rate;
+    let q_ddot = ev.blade_acceleration;
     ev.dx = StateGpu(
         x.velocity,
         vec4<f32>(euler.rates, 0.0),
@@ -201,6 +244,151 @@ fn derivative(r: u32, time: Time, t: f32, x: StateGpu, cmd: Commands, parts: Loa
         ev.rotor_acceleration - ev.generator_acceleration,
         x.tower_rate,
         ev.tower_acceleration,
+        array<vec4<f32>, 3>(vec4<f32>(q_dot[0], 0.0), vec4<f32>(q_dot[1], 0.0), vec4<f32>(q_dot[2], 0.0)),
+        array<vec4<f32>, 3>(vec4<f32>(q_ddot[0], 0.0), vec4<f32>(q_ddot[1], 0.0), vec4<f32>(q_ddot[2], 0.0)),
     );
     return ev;
+}
+
+// The blades' terms of one evaluation (src/model/coupled.rs `BladeTerms`), body axes: per
+// blade k the columns S_m, H_m (about the PRP), G_m and Q_m − C q̇ − K* q, and Σ S_m q_m.
+struct BladeTerms {
+    first: array<mat3x3<f32>, 3>,
+    angular: array<mat3x3<f32>, 3>,
+    spin: mat3x3<f32>,
+    forces: mat3x3<f32>,
+    shift: vec3<f32>,
+}
+
+// `BladeTerms::new` at state x with the rotor of `input` (its azimuth, speed and pitch), the
+// platform's rotation `rot` and the rotor sums' modal aerodynamic forces `aero`.
+fn blade_terms(input: BemInput, rot: mat3x3<f32>, x: StateGpu, aero: mat3x3<f32>) -> BladeTerms {
+    let b = sim.blades;
+    let gravity = transpose(rot) * vec3<f32>(0.0, 0.0, -sim.gravity);
+    let states = blade_states(x);
+    var t: BladeTerms;
+    for (var k = 0u; k < b.num_blades; k++) {
+        let f = blade_frame(blade_axes_of(input, k), input.rotor.pitch);
+        t.first[k] = blade_first_moments(b, f);
+        t.angular[k] = blade_angular_moments(b, f, bem.apex.xyz);
+        t.spin[k] = blade_spin_coupling(b, f);
+        t.forces[k] = blade_generalised_forces(b, f, gravity, x.speed, aero[k], states.q[k], states.rate[k]);
+        t.shift += t.first[k] * states.q[k];
+    }
+    return t;
+}
+
+alias MatSpin = array<array<f32, SPIN_DOFS>, SPIN_DOFS>;
+
+// The mass matrix over the platform, the tower, the blades and the rotor's spin
+// (src/model/coupled.rs `flexible_mass` bordered as `blade_accelerations`): `inner` the
+// 10 x 10 `system_matrix`, the blades' block M, their coupling [R S; R H] to the platform and
+// t_a·S + ω_a·(H − top × S) to the tower (ω_a without its part about the shaft), the spin row
+// [0 … G … J] with the tower top's turn about the shaft w_a = x_s·ω_a in the spin's and the
+// blades' rows (not symmetric: solved by `lu_solve`); the slots beyond the rotor's blades
+// are the identity's.
+fn spin_system(inner: MatSys, rot: mat3x3<f32>, t: BladeTerms, inertia: f32) -> MatSpin {
+    let b = sim.blades;
+    let tw = sim.tower;
+    let shaft = b.shaft.xyz;
+    var m: MatSpin;
+    for (var i = 0u; i < SPIN_DOFS; i++) {
+        m[i][i] = 1.0;
+    }
+    for (var i = 0u; i < SYSTEM_DOFS; i++) {
+        for (var j = 0u; j < SYSTEM_DOFS; j++) {
+            m[i][j] = inner[i][j];
+        }
+    }
+    m[FLEXIBLE_DOFS][FLEXIBLE_DOFS] = inertia;
+    for (var k = 0u; k < b.num_blades; k++) {
+        let at = SYSTEM_DOFS + BLADE_MODES * k;
+        for (var i = 0u; i < BLADE_MODES; i++) {
+            for (var j = 0u; j < BLADE_MODES; j++) {
+                m[at + i][at + j] = b.mass[j][i];
+            }
+        }
+        for (var n = 0u; n < BLADE_MODES; n++) {
+            let s = t.first[k][n];
+            let h = t.angular[k][n];
+            let rs = rot * s;
+            let rh = rot * h;
+            let c = at + n;
+            for (var i = 0u; i < 3u; i++) {
+                m[i][c] = rs[i];
+                m[c][i] = rs[i];
+                m[3u + i][c] = rh[i];
+                m[c][3u + i] = rh[i];
+            }
+            if tw.enabled != 0u {
+                for (var a = 0u; a < 4u; a++) {
+                    let w = tw.top_rotation[a].xyz - shaft * dot(shaft, tw.top_rotation[a].xyz);
+                    let v = dot(tw.top_translation[a].xyz, s) + dot(w, h - cross(tw.top.xyz, s));
+                    m[6u + a][c] = v;
+                    m[c][6u + a] = v;
+                }
+            }
+            m[c][FLEXIBLE_DOFS] = t.spin[k][n];
+            m[FLEXIBLE_DOFS][c] = t.spin[k][n];
+        }
+    }
+    if tw.enabled != 0u {
+        for (var a = 0u; a < 4u; a++) {
+            let w = dot(shaft, tw.top_rotation[a].xyz);
+            m[FLEXIBLE_DOFS][6u + a] = inertia * w;
+            for (var k = 0u; k < b.num_blades; k++) {
+                for (var n = 0u; n < BLADE_MODES; n++) {
+                    m[SYSTEM_DOFS + BLADE_MODES * k + n][6u + a] += t.spin[k][n] * w;
+                }
+            }
+        }
+    }
+    return m;
+}
+
+struct SpinSolution {
+    x: array<f32, SPIN_DOFS>,
+    ok: bool,
+}
+
+// m x = b by Gaussian elimination with partial pivoting (the CPU's LU, nalgebra `lu`); not
+// ok when a pivot is zero.
+fn lu_solve(m_in: MatSpin, b_in: array<f32, SPIN_DOFS>) -> SpinSolution {
+    var m = m_in;
+    var b = b_in;
+    var ok = true;
+    for (var k = 0u; k < SPIN_DOFS; k++) {
+        var p = k;
+        for (var i = k + 1u; i < SPIN_DOFS; i++) {
+            if abs(m[i][k]) > abs(m[p][k]) {
+                p = i;
+            }
+        }
+        let row = m[k];
+        m[k] = m[p];
+        m[p] = row;
+        let v = b[k];
+        b[k] = b[p];
+        b[p] = v;
+        let pivot = m[k][k];
+        ok = ok && abs(pivot) > 0.0;
+        let inverse = 1.0 / select(1.0, pivot, pivot != 0.0);
+        for (var i = k + 1u; i < SPIN_DOFS; i++) {
+            let factor = m[i][k] * inverse;
+            for (var j = k; j < SPIN_DOFS; j++) {
+                m[i][j] -= factor * m[k][j];
+            }
+            b[i] -= factor * b[k];
+        }
+    }
+    var x: array<f32, SPIN_DOFS>;
+    for (var n = 0u; n < SPIN_DOFS; n++) {
+        let i = SPIN_DOFS - 1u - n;
+        var s = b[i];
+        for (var j = i + 1u; j < SPIN_DOFS; j++) {
+            s -= m[i][j] * x[j];
+        }
+        x[i] = s / select(1.0, m[i][i], m[i][i] != 0.0);
+    }
+    return SpinSolution(x, ok);
 }

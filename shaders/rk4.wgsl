@@ -17,6 +17,10 @@ fn state_axpy(x: StateGpu, h: f32, k: StateGpu) -> StateGpu {
     out.twist_rate += h * k.twist_rate;
     out.tower += h * k.tower;
     out.tower_rate += h * k.tower_rate;
+    for (var b = 0u; b < MAX_BLADES; b++) {
+        out.blade[b] += h * k.blade[b];
+        out.blade_rate[b] += h * k.blade_rate[b];
+    }
     return out;
 }
 

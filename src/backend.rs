@@ -56,9 +56,9 @@ pub struct Opened {
 }
 
 /// Opens the runner of `choice` for `scenario`: `gpu` fails with the adapter's error or the
-/// scenario's reason the GPU cannot run it (the flexible blades, the held platform; every
-/// aerodynamic option and full wind fields run on both), `auto` falls back to the CPU and
-/// names the reason.
+/// scenario's reason the GPU cannot run it (the held platform; every aerodynamic option, the
+/// flexible tower, blades and drivetrain and full wind fields run on both), `auto` falls back
+/// to the CPU and names the reason.
 pub fn open(choice: &Choice, scenario: &Scenario) -> Result<Opened, GpuError> {
     let threads = rayon::current_num_threads();
     let cpu = |why: String| Opened {
@@ -66,15 +66,8 @@ pub fn open(choice: &Choice, scenario: &Scenario) -> Result<Opened, GpuError> {
         description: format!("{why}running on the CPU with {threads} threads"),
     };
     let refusal = scenario
-        .blades
-        .is_some()
-        .then_some(
-            "model.dofs.flap1, model.dofs.flap2 and model.dofs.edge1 (the flexible blades) \
-             run on the CPU only (the GPU has no blade DOFs yet)",
-        )
-        .or(scenario
-            .platform_held
-            .then_some("model.dofs.platform = false (the held platform) runs on the CPU only"))
+        .platform_held
+        .then_some("model.dofs.platform = false (the held platform) runs on the CPU only")
         .map(String::from);
     match (choice.backend, refusal) {
         (Backend::Cpu, _) => Ok(cpu("backend cpu: ".into())),

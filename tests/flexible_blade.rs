@@ -380,13 +380,6 @@ fn the_blade_dofs_cost_on_a_60_s_run() {
     assert!((rpm / RATED_RPM - 1.0).abs() < 0.05, "{rpm} rpm");
 }
 
-#[test]
-fn the_gpu_refuses_the_blade_dofs_by_name() {
-    for name in ["flap1", "flap2", "edge1"] {
-        common::aero::assert_cpu_only(&format!("model.dofs.{name}"), &[]);
-    }
-}
-
 /// The three blades' mode `mode` (0 flap 1, 2 edge 1) on the free platform, parked at
 /// azimuth 0, Hz ascending: each blade a single-mode oscillator of stiffness K*_k (with its
 /// weight's axial term at its azimuth) and modal mass M, the platform condensed to its mass

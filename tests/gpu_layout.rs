@@ -157,7 +157,8 @@ fn rust_layouts() -> Vec<RustLayout> {
             polar,
             _pad0,
             _pad1,
-            _pad2
+            _pad2,
+            shapes
         }),
         rust_layout!(PolarGpu {
             first_row,
@@ -274,7 +275,24 @@ fn rust_layouts() -> Vec<RustLayout> {
             torsion_spring,
             torsion_damping,
             generator_inertia,
-            tower
+            tower,
+            blades
+        }),
+        rust_layout!(BladesGpu {
+            enabled,
+            num_blades,
+            _pad0,
+            _pad1,
+            shaft,
+            mass,
+            stiffness,
+            damping,
+            centrifugal,
+            gravity_axial,
+            products,
+            first,
+            moment,
+            tip
         }),
         rust_layout!(TowerGpu {
             enabled,
@@ -304,7 +322,9 @@ fn rust_layouts() -> Vec<RustLayout> {
             twist,
             twist_rate,
             tower,
-            tower_rate
+            tower_rate,
+            blade,
+            blade_rate
         }),
         rust_layout!(SimState {
             x,

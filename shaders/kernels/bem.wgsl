@@ -15,7 +15,7 @@ fn write_elements(r: u32) {
         let axes = blade_axes_of(input, blade);
         for (var i = 0u; i < bem.elements; i++) {
             element_out[(r * bem.blades + blade) * bem.elements + i] =
-                element_load(input, frame, axes, i, 0.0, false, InflowState(), HgmState()).out;
+                element_load(input, frame, axes, i, 0.0, false, InflowState(), HgmState(), ElementDeflection()).out;
         }
     }
 }

@@ -126,7 +126,10 @@ fn channel_values(r: u32, t: u32, x: StateGpu, cmd: Commands, ev: Derivative) ->
     v[CH_Wind1VelY] = hub.y;
     v[CH_Wind1VelZ] = hub.z;
     v[CH_LSShftTq] = lss_torque / 1e3;
-    let root = blade_root_moments(input, ev.rotor, transpose(nacelle_rot) * specific);
+    var root = blade_root_moments(input, ev.rotor, transpose(nacelle_rot) * specific);
+    if sim.blades.enabled != 0u {
+        root += flexible_root_moments(input, ev, transpose(nacelle_rot) * specific, x);
+    }
     v[CH_RootMxb1] = root.x / 1e3;
     v[CH_RootMyb1] = root.y / 1e3;
     let spin = spin_about_shaft(x, ShaftAccelerations(ev.rotor_acceleration, ev.generator_acceleration));
@@ -179,7 +182,49 @@ fn channel_values(r: u32, t: u32, x: StateGpu, cmd: Commands, ev: Derivative) ->
             v[at + 2u + a] = x.tower[a];
         }
     }
+    if sim.blades.enabled != 0u {
+        // src/channels.rs BLADE_CHANNELS: OoPDefl1, IPDefl1, TipDxc1, TipDyc1, Q_BF1 .. Q_BE1.
+        let at = FIXED_CHANNELS + 2u * sim.lines + select(0u, TOWER_CHANNEL_COUNT, sim.tower.enabled != 0u);
+        let q = x.blade[0].xyz;
+        let tip = blade_tip_deflection(sim.blades, q, cmd.pitch);
+        v[at] = tip.x;
+        v[at + 1u] = tip.y;
+        v[at + 2u] = tip.x;
+        v[at + 3u] = tip.y;
+        for (var m = 0u; m < BLADE_MODES; m++) {
+            v[at + 4u + m] = q[m];
+        }
+    }
     return v;
+}
+
+// The flexible blade's terms of blade 1's root moments (src/cpu/mod.rs
+// `flexible_root_moments`): the aerodynamic forces at the deflected elements (the rotor sums'
+// `root_deflection`) and the modal terms (blade.wgsl `blade_root_moment`) under the specific
+// force `specific` (nacelle axes), as (edgewise, flapwise) in the pitched blade frame.
+fn flexible_root_moments(input: BemInput, ev: Derivative, specific: vec3<f32>, x: StateGpu) -> vec2<f32> {
+    let f = blade_frame(blade_axes_of(input, 0u), input.rotor.pitch);
+    let modal = blade_root_moment(sim.blades, f, x.speed, specific, x.blade[0].xyz, ev.blade_acceleration[0]);
+    let moment = ev.rotor.root_deflection + modal;
+    return vec2<f32>(dot(moment, f.x), dot(moment, f.y));
+}
+
+// The index in the CPU's state vector (src/model/coupled.rs `BLADE`, `BLADE_RATE`) of the
+// first blade state of `x` that is not finite, or -1.
+fn blade_not_finite(x: StateGpu) -> i32 {
+    for (var i = 0u; i < BLADE_COORDINATES; i++) {
+        let k = i / BLADE_MODES;
+        let m = i % BLADE_MODES;
+        if !(abs(x.blade[k][m]) <= 3.4e38) {
+            return i32(BLADE + i);
+        }
+    }
+    for (var i = 0u; i < BLADE_COORDINATES; i++) {
+        if !(abs(x.blade_rate[i / BLADE_MODES][i % BLADE_MODES]) <= 3.4e38) {
+            return i32(BLADE_RATE + i);
+        }
+    }
+    return -1;
 }
 
 // The outputs are field-major, as the design card asks (DESIGN.md §12): item k of every
@@ -441,6 +486,13 @@ fn complete_request(r: u32, s: ptr<function, SimState>, req: Request, loads: Loa
     check_state(s, next);
     if (*s).status == SIM_RUNNING && (dynamic || unsteady) {
         let bad = aero_finish(r, sim.dt);
+        if bad >= 0 {
+            fail(s, SIM_CAUSE_NOT_FINITE, f32(bad), (*s).step + 1u);
+        }
+    }
+    // After the aerodynamic states: the CPU's state order (the blades' last).
+    if (*s).status == SIM_RUNNING && sim.blades.enabled != 0u {
+        let bad = blade_not_finite(next);
         if bad >= 0 {
             fail(s, SIM_CAUSE_NOT_FINITE, f32(bad), (*s).step + 1u);
         }

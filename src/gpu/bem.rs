@@ -27,12 +27,14 @@ use crate::gpu::constants::{
 };
 use crate::gpu::context::{GpuContext, GpuError};
 use crate::gpu::layout::{
-    BEM_AXIAL_DRAG, BEM_DYNAMIC_INFLOW, BEM_HUB_LOSS, BEM_SKEWED_WAKE, BEM_SWIRL,
-    BEM_TANGENTIAL_DRAG, BEM_TIP_LOSS, BEM_TOWER_POTENTIAL, BEM_TOWER_SHADOW, BEM_UNSTEADY_AIRFOIL,
-    BemInput, BemOutput, BemParams, BladeElementGpu, ElementOutput, NO_POLAR, PolarGpu, PolarRow,
+    BEM_AXIAL_DRAG, BEM_DYNAMIC_INFLOW, BEM_FLEXIBLE_BLADES, BEM_HUB_LOSS, BEM_SKEWED_WAKE,
+    BEM_SWIRL, BEM_TANGENTIAL_DRAG, BEM_TIP_LOSS, BEM_TOWER_POTENTIAL, BEM_TOWER_SHADOW,
+    BEM_UNSTEADY_AIRFOIL, BemInput, BemOutput, BemParams, BladeElementGpu, ElementOutput, NO_POLAR,
+    PolarGpu, PolarRow,
 };
 use crate::model::airfoil::Polar;
 use crate::model::bem::{BRENT_ITERATIONS, MIN_VELOCITY, Rotor};
+use crate::model::structure::blade::FlexibleBlades;
 use crate::model::tower_influence::Tower;
 use crate::model::unsteady_airfoil::HgmAirfoil;
 use std::f64::consts::PI;
@@ -254,6 +256,17 @@ pub struct RotorData {
 impl RotorData {
     /// Uploads `rotor` in air of density `air_density`.
     pub fn new(ctx: &GpuContext, rotor: &Rotor, air_density: f64) -> Result<Self, BemError> {
+        Self::with_blades(ctx, rotor, air_density, None)
+    }
+
+    /// [`Self::new`] with the flexible `blades`' shapes at the elements
+    /// ([`BladeElementGpu::shapes`], [`BEM_FLEXIBLE_BLADES`]); rigid blades for `None`.
+    pub fn with_blades(
+        ctx: &GpuContext,
+        rotor: &Rotor,
+        air_density: f64,
+        blades: Option<&FlexibleBlades>,
+    ) -> Result<Self, BemError> {
         if rotor.num_blades == 0 || rotor.elements.is_empty() {
             return Err(BemError::InvalidRotor("no blades or no elements"));
         }
@@ -282,7 +295,8 @@ impl RotorData {
                 | flag(tower.models.potential, BEM_TOWER_POTENTIAL)
                 | flag(tower.models.shadow, BEM_TOWER_SHADOW)
                 | flag(rotor.dynamic_inflow, BEM_DYNAMIC_INFLOW)
-                | flag(!rotor.unsteady_airfoils.is_empty(), BEM_UNSTEADY_AIRFOIL),
+                | flag(!rotor.unsteady_airfoils.is_empty(), BEM_UNSTEADY_AIRFOIL)
+                | flag(blades.is_some(), BEM_FLEXIBLE_BLADES),
             hub_radius: rotor.hub_radius as f32,
             tip_radius: rotor.tip_radius as f32,
             precone: rotor.precone as f32,
@@ -299,7 +313,16 @@ impl RotorData {
             ..Default::default()
         };
         let device = &ctx.device;
-        let elements: Vec<BladeElementGpu> = rotor.elements.iter().map(Into::into).collect();
+        let mut elements: Vec<BladeElementGpu> = rotor.elements.iter().map(Into::into).collect();
+        if let Some(b) = blades {
+            for (e, [s1, s2, s3]) in elements.iter_mut().zip(&b.elements) {
+                let f = |v: f64| v as f32;
+                e.shapes = [
+                    [f(s1[0]), f(s1[1]), f(s2[0]), f(s2[1])],
+                    [f(s3[0]), f(s3[1]), 0.0, 0.0],
+                ];
+            }
+        }
         Ok(Self {
             params,
             elements: storage(device, "blade elements", &elements),

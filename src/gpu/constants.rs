@@ -16,22 +16,26 @@
 //! `@binding(NAME_BINDING)`, except the input and output arrays of the standalone kernels,
 //! at [`INPUT_BINDING`] and [`OUTPUT_BINDING`].
 
-use crate::channels::{FIXED_CHANNELS, Fixed, TOWER_CHANNELS};
+use crate::channels::{BLADE_CHANNELS, FIXED_CHANNELS, Fixed, TOWER_CHANNELS};
 use crate::gpu::layout::{
-    BEM_AXIAL_DRAG, BEM_DYNAMIC_INFLOW, BEM_HUB_LOSS, BEM_SKEWED_WAKE, BEM_SWIRL,
-    BEM_TANGENTIAL_DRAG, BEM_TIP_LOSS, BEM_TOWER_POTENTIAL, BEM_TOWER_SHADOW, BEM_UNSTEADY_AIRFOIL,
-    CONTROLLER_CONSTANT_POWER, CONTROLLER_CONSTANT_TORQUE, LINE_INVALID_GEOMETRY,
-    LINE_NOT_CONVERGED, LINE_OK, NO_FIELD, NO_POLAR, SIM_CAUSE_FIELD_WINDOW, SIM_CAUSE_HEAVE,
-    SIM_CAUSE_MOORING, SIM_CAUSE_NONE, SIM_CAUSE_NOT_FINITE, SIM_CAUSE_PITCH, SIM_CAUSE_ROLL,
-    SIM_CAUSE_ROTOR_SPEED, SIM_CAUSE_SINGULAR, SIM_DIVERGED, SIM_DONE, SIM_NOT_KEPT, SIM_PHASE_K1,
-    SIM_PHASE_SAMPLE, SIM_RUNNING,
+    BEM_AXIAL_DRAG, BEM_DYNAMIC_INFLOW, BEM_FLEXIBLE_BLADES, BEM_HUB_LOSS, BEM_SKEWED_WAKE,
+    BEM_SWIRL, BEM_TANGENTIAL_DRAG, BEM_TIP_LOSS, BEM_TOWER_POTENTIAL, BEM_TOWER_SHADOW,
+    BEM_UNSTEADY_AIRFOIL, CONTROLLER_CONSTANT_POWER, CONTROLLER_CONSTANT_TORQUE,
+    LINE_INVALID_GEOMETRY, LINE_NOT_CONVERGED, LINE_OK, NO_FIELD, NO_POLAR, SIM_CAUSE_FIELD_WINDOW,
+    SIM_CAUSE_HEAVE, SIM_CAUSE_MOORING, SIM_CAUSE_NONE, SIM_CAUSE_NOT_FINITE, SIM_CAUSE_PITCH,
+    SIM_CAUSE_ROLL, SIM_CAUSE_ROTOR_SPEED, SIM_CAUSE_SINGULAR, SIM_DIVERGED, SIM_DONE,
+    SIM_NOT_KEPT, SIM_PHASE_K1, SIM_PHASE_SAMPLE, SIM_RUNNING,
 };
 use crate::model::bem::{
     AXIAL_INDUCTION_RANGE, PHI_EPSILON, TANGENTIAL_INDUCTION_RANGE, WARM_HALF_WIDTHS,
 };
-use crate::model::coupled::{AIRFOIL, ELEMENT_STATES, MECHANICAL_LEN, SYSTEM_DOFS};
+use crate::model::coupled::{
+    AIRFOIL, BLADE, BLADE_RATE, ELEMENT_STATES, FLEXIBLE_DOFS, MECHANICAL_LEN, SPIN_DOFS,
+    SYSTEM_DOFS,
+};
 use crate::model::dynamic_inflow::{MAX_DISC_INDUCTION, MAX_TAU1, MIN_DISC_SPEED, OYE_COUPLING};
 use crate::model::skew::PITT_PETERS;
+use crate::model::structure::blade::{BLADE_COORDINATES, BLADE_MODES, MAX_BLADES};
 use crate::model::tower_influence::{FAR_CLEARANCE, MAX_SHADOW_DEFICIT, NEAR_CLEARANCE};
 use crate::model::unsteady_airfoil::{MAX_TU_OMEGA, MIN_SPEED, TU_RANGE};
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI, TAU};
@@ -125,8 +129,12 @@ pub const KERNEL_WORKGROUP_SIZE: u32 = 64;
 /// Mooring lines the ensemble kernel can hold.
 pub const MAX_LINES: usize = 9;
 /// Channels the ensemble kernel can hold: the fixed ones, a fairlead and an anchor tension
-/// per line, the flexible tower's.
-pub const MAX_CHANNELS: usize = FIXED_CHANNELS + 2 * MAX_LINES + TOWER_CHANNELS.len();
+/// per line, the flexible tower's and the flexible blades'.
+pub const MAX_CHANNELS: usize =
+    FIXED_CHANNELS + 2 * MAX_LINES + TOWER_CHANNELS.len() + BLADE_CHANNELS.len();
+
+/// The flexible tower's channels ([`TOWER_CHANNELS`]), before the blades' in a kernel's row.
+pub const TOWER_CHANNEL_COUNT: usize = TOWER_CHANNELS.len();
 
 /// rad → deg, as `f64::to_degrees`.
 const RAD_TO_DEG: f64 = 180.0 / PI;
@@ -249,6 +257,7 @@ pub fn table() -> Vec<Constant> {
         BEM_TOWER_SHADOW,
         BEM_DYNAMIC_INFLOW,
         BEM_UNSTEADY_AIRFOIL,
+        BEM_FLEXIBLE_BLADES,
         SIM_RUNNING,
         SIM_DONE,
         SIM_DIVERGED,
@@ -308,10 +317,18 @@ pub fn table() -> Vec<Constant> {
         // Output channels (src/channels.rs).
         FIXED_CHANNELS,
         MAX_CHANNELS,
+        TOWER_CHANNEL_COUNT,
         // The coupled model's mechanical states (the GPU's state) and its solved DOFs
         // (src/model/coupled.rs).
         MECHANICAL_LEN,
         SYSTEM_DOFS,
+        FLEXIBLE_DOFS,
+        SPIN_DOFS,
+        BLADE,
+        BLADE_RATE,
+        BLADE_MODES,
+        MAX_BLADES,
+        BLADE_COORDINATES,
         ELEMENT_STATES,
         AIRFOIL,
         AERO_BLOCKS,

@@ -393,6 +393,10 @@ pub const BEM_DYNAMIC_INFLOW: u32 = 256;
 /// unsteady data from the states of `shaders/unsteady_airfoil.wgsl` (the ensemble kernel only:
 /// the standalone kernel gives the static polar's, as `bem::rotor_loads` without states).
 pub const BEM_UNSTEADY_AIRFOIL: u32 = 512;
+/// [`BemParams::flags`]: the flexible blades' deflection at each element
+/// ([`BladeElementGpu::shapes`]) moves it and enters its relative wind, and the rotor sums
+/// collect the blades' modal forces (`shaders/bem.wgsl` `rotor_sum`).
+pub const BEM_FLEXIBLE_BLADES: u32 = 1024;
 
 /// One blade element, f32 ([`BladeElement`](crate::model::bem::BladeElement)).
 #[repr(C)]
@@ -414,6 +418,10 @@ pub struct BladeElementGpu {
     pub _pad1: u32,
     /// Padding.
     pub _pad2: u32,
+    /// The flexible blades' twisted shapes (Φ, Ψ) at the element
+    /// ([`FlexibleBlades::elements`](crate::model::structure::blade::FlexibleBlades)): (Φ₁,
+    /// Ψ₁, Φ₂, Ψ₂) of flap 1 and flap 2, then (Φ₃, Ψ₃) of edge 1; zero for rigid blades.
+    pub shapes: [[f32; 4]; 2],
 }
 
 /// Where one polar's rows and its uniform-bin segment index lie in the shared tables.
@@ -745,6 +753,45 @@ pub struct SimParams {
     pub generator_inertia: f32,
     /// The flexible tower (all zero for the rigid one).
     pub tower: TowerGpu,
+    /// The flexible blades (all zero for rigid ones).
+    pub blades: BladesGpu,
+}
+
+/// The flexible blades' data ([`crate::model::structure::blade::FlexibleBlades`]), f32: every
+/// 3 × 3 matrix over the modes (flap 1, flap 2, edge 1) as its three columns (w unused),
+/// every per-mode (Φ, Ψ) pair as one vec4 per mode (x Φ, y Ψ); the shapes at the elements are
+/// [`BladeElementGpu::shapes`].
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
+pub struct BladesGpu {
+    /// 1 when any blade mode is a DOF.
+    pub enabled: u32,
+    /// Blades on the rotor.
+    pub num_blades: u32,
+    /// Padding.
+    pub _pad0: u32,
+    /// Padding.
+    pub _pad1: u32,
+    /// The shaft axis x_s, body frame (w unused).
+    pub shaft: [f32; 4],
+    /// Generalised mass M (the identity's row for a mode off).
+    pub mass: [[f32; 4]; 3],
+    /// Generalised stiffness K.
+    pub stiffness: [[f32; 4]; 3],
+    /// Generalised damping C.
+    pub damping: [[f32; 4]; 3],
+    /// Centrifugal stiffening per Ω², `K_c`.
+    pub centrifugal: [[f32; 4]; 3],
+    /// Axial stiffness of the weight per unit specific force along z_b, `K_g`.
+    pub gravity_axial: [[f32; 4]; 3],
+    /// `Σ m a_m b_n` for (a, b) in (Φ, Φ), (Φ, Ψ), (Ψ, Ψ), three columns each.
+    pub products: [[f32; 4]; 9],
+    /// `Σ m (Φ_m, Ψ_m)`.
+    pub first: [[f32; 4]; 3],
+    /// `Σ m R (Φ_m, Ψ_m)`.
+    pub moment: [[f32; 4]; 3],
+    /// The shapes at the tip.
+    pub tip: [[f32; 4]; 3],
 }
 
 /// The flexible tower's matrices ([`crate::model::structure::tower::FlexibleTower`]), f32:
@@ -787,7 +834,8 @@ pub struct TowerGpu {
     pub damping: [[f32; 4]; 4],
 }
 
-/// The 24 continuous states of [`crate::model::coupled::State`], f32, vec4-padded.
+/// The mechanical states of [`crate::model::coupled::State`] and its blades' (the aerodynamic
+/// states are in `shaders/bem.wgsl`'s `aero`), f32, vec4-padded.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
 pub struct StateGpu {
@@ -811,6 +859,11 @@ pub struct StateGpu {
     pub tower: [f32; 4],
     /// Their rates, m/s.
     pub tower_rate: [f32; 4],
+    /// Blade k's modal coordinates flap 1, flap 2, edge 1 (xyz, w unused), m; zero for
+    /// rigid blades.
+    pub blade: [[f32; 4]; 3],
+    /// Their rates, m/s.
+    pub blade_rate: [[f32; 4]; 3],
 }
 
 /// One realisation's progress between dispatches.

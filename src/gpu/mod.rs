@@ -46,6 +46,9 @@ pub const DYNAMIC_INFLOW_WGSL: &str = include_str!("../../shaders/dynamic_inflow
 /// `shaders/bem.wgsl`: the BEM model functions (needs [`AIRFOIL_WGSL`],
 /// [`DYNAMIC_INFLOW_WGSL`]).
 pub const BEM_WGSL: &str = include_str!("../../shaders/bem.wgsl");
+/// `shaders/blade.wgsl`: the flexible blades' terms (needs [`BEM_WGSL`]'s blade axes; reads
+/// no `sim`, so the standalone BEM kernel takes it too).
+pub const BLADE_WGSL: &str = include_str!("../../shaders/blade.wgsl");
 /// `shaders/hydrostatics.wgsl`: `buoyancy` and its data (model group).
 pub const HYDROSTATICS_WGSL: &str = include_str!("../../shaders/hydrostatics.wgsl");
 /// `shaders/controller.wgsl`: `controller_step` and its parameters (model group).
@@ -120,6 +123,7 @@ pub fn bem_source() -> String {
         UNSTEADY_AIRFOIL_WGSL,
         DYNAMIC_INFLOW_WGSL,
         BEM_WGSL,
+        BLADE_WGSL,
         kernels::BEM,
     ])
 }
@@ -147,6 +151,7 @@ pub fn simulation_source(entry: &str) -> String {
         UNSTEADY_AIRFOIL_WGSL,
         DYNAMIC_INFLOW_WGSL,
         BEM_WGSL,
+        BLADE_WGSL,
         CATENARY_WGSL,
         WAVES_WGSL,
         MORISON_WGSL,

@@ -98,28 +98,3 @@ pub fn assert_dynamic_stall_loop(cycle: &[(f64, f64)], static_cl: impl Fn(f64) -
     );
     dynamic_max
 }
-
-/// The GPU runner refuses a scenario with `option` on (and the `also` overrides), naming it,
-/// and `backend auto` runs it on the CPU: its states are the CPU's only so far.
-pub fn assert_cpu_only(option: &str, also: &[&str]) {
-    use fowt::backend::{self, Backend, Choice};
-    let on = format!("{option}=true");
-    let s = scenario(&[&[on.as_str()], also].concat());
-    let opened = |backend| {
-        backend::open(
-            &Choice {
-                backend,
-                ..Choice::default()
-            },
-            &s,
-        )
-    };
-    let refused = opened(Backend::Gpu).err().expect("gpu refuses");
-    assert!(refused.to_string().contains(option), "{refused}");
-    let auto = opened(Backend::Auto).expect("auto opens");
-    assert!(
-        auto.description.contains(option) && auto.description.contains("on the CPU"),
-        "{}",
-        auto.description
-    );
-}

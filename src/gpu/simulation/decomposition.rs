@@ -7,9 +7,9 @@ use crate::gpu::context::GpuContext;
 /// Workgroup memory of the workgroup kernel (`shaders/kernels/simulate_workgroup.wgsl`):
 /// a `Loads` share per lane and the broadcast `Request`, bytes (checked against naga's
 /// layout by tests/gpu_layout.rs).
-pub const LOADS_BYTES: u32 = 160;
+pub const LOADS_BYTES: u32 = 224;
 /// The `Request` of [`LOADS_BYTES`]' note, bytes.
-pub const REQUEST_BYTES: u32 = 144;
+pub const REQUEST_BYTES: u32 = 240;
 
 /// How the simulation kernel maps realisations onto the device (the module docs).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

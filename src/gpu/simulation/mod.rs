@@ -80,7 +80,7 @@ use crate::gpu::morison::SeaData;
 use crate::gpu::wind::FieldStream;
 use crate::gpu::{kernels, simulation_source};
 use crate::model::bem::Rotor;
-use crate::model::coupled::System;
+use crate::model::coupled::{self, System};
 use crate::model::wind::{Wind, WindSeries};
 use crate::scenario::Scenario;
 use crate::scenario::wind::WindSource;
@@ -303,6 +303,18 @@ impl Simulator {
                 states.iter().map(|x| x.map(f64::from)).collect()
             })
             .collect())
+    }
+
+    /// The continuous states (the mechanical and the blades'; the aerodynamic ones are
+    /// [`Self::final_inflow_states`]' and [`Self::final_airfoil_states`]') of each realisation
+    /// of `batch` (one device batch, none kept) at the end of its run, f64 of the device's f32,
+    /// for the parity tests (tests/gpu_parity_blade.rs).
+    pub fn final_states(&self, batch: &[Prepared]) -> Result<Vec<coupled::State>, GpuError> {
+        if batch.is_empty() {
+            return Ok(Vec::new());
+        }
+        let (_, readback) = self.run_device(batch, &vec![false; batch.len()])?;
+        Ok(readback.states.iter().map(|s| s.x.state()).collect())
     }
 
     /// [`Simulator::run_batch`]'s device run: its parameters and what came back.

@@ -19,8 +19,8 @@ use crate::gpu::constants::{
 use crate::gpu::context::{GpuContext, GpuError};
 use crate::gpu::hydrostatics::spar_sections;
 use crate::gpu::layout::{
-    ChannelStats, ControllerGpu, FieldGpu, HydrostaticsParams, LineOutput, MassGpu, MorisonParams,
-    Params, SIM_NOT_KEPT, SimParams, SimState, StateGpu, TowerGpu, TurningMeta,
+    BladesGpu, ChannelStats, ControllerGpu, FieldGpu, HydrostaticsParams, LineOutput, MassGpu,
+    MorisonParams, Params, SIM_NOT_KEPT, SimParams, SimState, StateGpu, TowerGpu, TurningMeta,
 };
 use crate::gpu::morison::{SeaData, strips};
 use crate::gpu::wind::{FieldStream, WindTables};
@@ -29,10 +29,11 @@ use crate::model::coupled::{self, System};
 use crate::model::divergence::{MAX_ROTOR_RPM, MAX_TILT_DEG};
 use crate::model::frame::{Mat3, Vec3};
 use crate::model::rigid_body::MassProperties;
+use crate::model::structure::blade::{BLADE_MODES, FlexibleBlades, MAX_BLADES, Pair};
 use crate::model::structure::tower::{FlexibleTower, TOWER_MODES};
 use crate::model::wind::WindSeries;
 use crate::scenario::Scenario;
-use nalgebra::Matrix4;
+use nalgebra::{Matrix3, Matrix4};
 
 /// What one batch uploads.
 pub(super) struct Batch<'b> {
@@ -117,6 +118,8 @@ impl StateGpu {
             twist_rate: x[coupled::TWIST_RATE] as f32,
             tower: std::array::from_fn(|a| x[coupled::TOWER + a] as f32),
             tower_rate: std::array::from_fn(|a| x[coupled::TOWER_RATE + a] as f32),
+            blade: blade_vectors(x, coupled::BLADE),
+            blade_rate: blade_vectors(x, coupled::BLADE_RATE),
         }
     }
 
@@ -137,7 +140,53 @@ impl StateGpu {
             x[coupled::TOWER + a] = self.tower[a] as f64;
             x[coupled::TOWER_RATE + a] = self.tower_rate[a] as f64;
         }
+        for k in 0..MAX_BLADES {
+            for m in 0..BLADE_MODES {
+                x[coupled::BLADE + BLADE_MODES * k + m] = self.blade[k][m] as f64;
+                x[coupled::BLADE_RATE + BLADE_MODES * k + m] = self.blade_rate[k][m] as f64;
+            }
+        }
         x
+    }
+}
+
+/// The blades' modal values of `x` from `first` ([`coupled::BLADE`] or
+/// [`coupled::BLADE_RATE`]), one vec4 per blade.
+fn blade_vectors(x: &coupled::State, first: usize) -> [[f32; 4]; MAX_BLADES] {
+    std::array::from_fn(|k| {
+        let at = first + BLADE_MODES * k;
+        [x[at] as f32, x[at + 1] as f32, x[at + 2] as f32, 0.0]
+    })
+}
+
+impl BladesGpu {
+    /// `blades`, f32; all zero (disabled) for rigid blades.
+    pub fn new(blades: Option<&FlexibleBlades>) -> Self {
+        let Some(b) = blades else {
+            return Self::default();
+        };
+        let columns = |m: &Matrix3<f64>| -> [[f32; 4]; 3] {
+            std::array::from_fn(|j| [m[(0, j)] as f32, m[(1, j)] as f32, m[(2, j)] as f32, 0.0])
+        };
+        let pairs = |p: &[Pair; BLADE_MODES]| -> [[f32; 4]; 3] {
+            std::array::from_fn(|m| [p[m][0] as f32, p[m][1] as f32, 0.0, 0.0])
+        };
+        let products = b.products.map(|m| columns(&m));
+        Self {
+            enabled: 1,
+            num_blades: b.num_blades as u32,
+            shaft: [b.shaft.x as f32, b.shaft.y as f32, b.shaft.z as f32, 0.0],
+            mass: columns(&b.mass),
+            stiffness: columns(&b.stiffness),
+            damping: columns(&b.damping),
+            centrifugal: columns(&b.centrifugal),
+            gravity_axial: columns(&b.gravity_axial),
+            products: std::array::from_fn(|k| products[k / 3][k % 3]),
+            first: pairs(&b.first),
+            moment: pairs(&b.moment),
+            tip: pairs(&b.tip),
+            ..Default::default()
+        }
     }
 }
 
@@ -220,6 +269,7 @@ pub(super) fn sim_params(s: &Scenario, sys: &System, realisations: usize) -> Sim
         damping: diagonal(&sys.additional_loads.damping),
         stiffness: diagonal(&sys.additional_loads.stiffness),
         tower: TowerGpu::new(sys.tower.as_ref()),
+        blades: BladesGpu::new(sys.blades.as_ref()),
         torsion: sys.torsion.is_some() as u32,
         torsion_spring: sys.torsion.map_or(0.0, |k| k.spring as f32),
         torsion_damping: sys.torsion.map_or(0.0, |k| k.damping as f32),
@@ -291,7 +341,8 @@ impl Simulator {
     pub(super) fn model_group(&self, b: &Batch) -> Result<wgpu::BindGroup, GpuError> {
         let (ctx, sys, n) = (&&self.ctx, b.sys, b.states.len());
         let device = &ctx.device;
-        let rotor = RotorData::new(ctx, &sys.rotor, sys.environment.air_density)
+        let air = sys.environment.air_density;
+        let rotor = RotorData::with_blades(ctx, &sys.rotor, air, sys.blades.as_ref())
             .map_err(|e| GpuError::Model(e.to_string()))?;
         let bem_params = uniform(device, "bem params", &rotor.params);
         let morison = MorisonParams::new(&sys.morison, &sys.environment, n);
