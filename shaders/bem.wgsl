@@ -39,6 +39,12 @@
 // binds one unused value.
 @group(IO_GROUP) @binding(AERO_BINDING) var<storage, read_write> aero: array<vec4<f32>>;
 
+// The flexible blades (blade.wgsl), a pipeline-overridable constant that the simulation
+// kernel is compiled with for a scenario with blade DOFs (src/gpu/simulation `FLEXIBLE_BLADES`):
+// each element at its deflected position with its deflection velocity, and the modal forces
+// in the rotor sums (`rotor_sum`). Off, the blades' code is compiled out of every kernel.
+override FLEXIBLE_BLADES: bool = false;
+
 const AERO_STATE: u32 = 0u;
 const AERO_K_SUM: u32 = 1u;
 const AERO_K_PREV: u32 = 2u;
@@ -724,7 +730,7 @@ struct RotorLoads {
     out: BemOutput,
     root_normal: f32,
     root_tangential: f32,
-    // `RotorSum`'s under BEM_FLEXIBLE_BLADES.
+    // `RotorSum`'s with FLEXIBLE_BLADES.
     modal: mat3x3<f32>,
     root_deflection: vec3<f32>,
 }
@@ -746,7 +752,7 @@ struct RotorSum {
     not_converged: u32,
     disc_axial_induction: f32,
     disc_normal_speed: f32,
-    // Under BEM_FLEXIBLE_BLADES: column k blade k's modal aerodynamic forces
+    // With FLEXIBLE_BLADES: column k blade k's modal aerodynamic forces
     // Σ_e dr s_m(e)·f_e (blade.wgsl `blade_generalised_forces`' Q_m), and blade 1's
     // Σ_e u_e × f_e dr of its deflected elements (src/cpu/mod.rs `flexible_root_moments`).
     modal: mat3x3<f32>,
@@ -785,7 +791,7 @@ fn rotor_sum(input: BemInput, r: u32, warm: bool, first: u32, stride: u32, h: f3
     let n = bem.blades * bem.elements;
     let dynamic = (bem.flags & BEM_DYNAMIC_INFLOW) != 0u;
     let unsteady = (bem.flags & BEM_UNSTEADY_AIRFOIL) != 0u;
-    let flexible = (bem.flags & BEM_FLEXIBLE_BLADES) != 0u;
+    let flexible = FLEXIBLE_BLADES;
     var sum: RotorSum;
     for (var k = first; k < n; k += stride) {
         let blade = k / bem.elements;

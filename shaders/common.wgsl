@@ -417,12 +417,13 @@ struct SimParams {
 
 // The flexible blades (src/model/structure/blade.rs `FlexibleBlades`, src/gpu/layout.rs
 // `BladesGpu`): 3 x 3 matrices over (flap 1, flap 2, edge 1) as columns, per-mode (Phi, Psi)
-// pairs one vec4 per mode (x Phi, y Psi); all zero for rigid blades.
+// pairs one vec4 per mode (x Phi, y Psi); read only by the kernel compiled with
+// FLEXIBLE_BLADES (bem.wgsl).
 struct BladesGpu {
-    enabled: u32,
     num_blades: u32,
     _pad0: u32,
     _pad1: u32,
+    _pad2: u32,
     shaft: vec4<f32>,
     mass: array<vec4<f32>, 3>,
     stiffness: array<vec4<f32>, 3>,

@@ -4,12 +4,12 @@
 // (bem.wgsl), mooring (catenary.wgsl), Morison with waves (morison.wgsl, waves.wgsl),
 // hydrostatics (hydrostatics.wgsl), OC3's additional loads, gravity and the rigid-body terms
 // (rigid_body.wgsl), the flexible tower's (tower.wgsl), the flexible blades' (blade.wgsl: with
-// them on, one 20 x 20 solve over the platform, the tower, the blades and the rotor's spin,
-// `spin_system`, as the CPU's `blade_accelerations`; with them off the 10 x 10 Cholesky
+// them on, the platform, the tower, the blades and the rotor's spin solved together,
+// `blade_solve`, as the CPU's `blade_accelerations`; with them off the 10 x 10 Cholesky
 // solve, unchanged). Differences from the CPU:
 // - the rotor is never locked (the GPU runs ensembles; free decays run on the CPU), so the
-//   blades' solve always has the spin's row, and it is Gaussian elimination with partial
-//   pivoting whether the tower is flexible (the CPU's LU) or not (the CPU's Cholesky);
+//   blades' solve always has the spin's row; it eliminates the blades and the spin before a
+//   10 x 10 Cholesky solve (`blade_solve`) where the CPU solves the 20 x 20 system whole;
 // - time comes twice: `time` (step · τ + remainder, τ = dt/2) for the wave phases, `t` in f32
 //   seconds for the wind record (its error, ulp(t) times the wind's slope, is below 1e-4 m/s).
 // The simulation parameters are in the model group.
@@ -183,26 +183,18 @@ fn derivative(r: u32, time: Time, t: f32, x: StateGpu, cmd: Commands, parts: Loa
         let shaft_moment = gyroscopic + shaft * spin.y;
         modal = tower_forces(rotor, shaft_moment, rot, omega, x.tower) + tower_restoring(x);
     }
-    if sim.blades.enabled != 0u {
+    if FLEXIBLE_BLADES {
         let terms = blade_terms(input, rot, x, ev.rotor.modal);
         loads.moment += cross(rot * terms.shift, vec3<f32>(0.0, 0.0, -sim.gravity));
         // The spin equation `J Ω̇ = torque` of `shaft_accelerations`, now with the edges'
         // inertia on it; the platform keeps that solve's spin-up moment (as the CPU).
         let inertia = select(sim.shaft_inertia, sim.rotor_inertia, sim.torsion != 0u);
-        var b: array<f32, SPIN_DOFS>;
         let f = array<f32, SYSTEM_DOFS>(
             loads.force.x, loads.force.y, loads.force.z,
             loads.moment.x, loads.moment.y, loads.moment.z,
             modal.x, modal.y, modal.z, modal.w,
         );
-        for (var i = 0u; i < SYSTEM_DOFS; i++) {
-            b[i] = f[i];
-        }
-        for (var i = 0u; i < BLADE_COORDINATES; i++) {
-            b[SYSTEM_DOFS + i] = terms.forces[i / BLADE_MODES][i % BLADE_MODES];
-        }
-        b[FLEXIBLE_DOFS] = inertia * ev.rotor_acceleration;
-        let solved = lu_solve(spin_system(system_matrix(mass, rot), rot, terms, inertia), b);
+        let solved = blade_solve(system_matrix(mass, rot), f, rot, terms, inertia, inertia * ev.rotor_acceleration);
         if !solved.ok {
             ev.cause = SIM_CAUSE_SINGULAR;
             return ev;
@@ -211,10 +203,8 @@ fn derivative(r: u32, time: Time, t: f32, x: StateGpu, cmd: Commands, parts: Loa
         ev.acceleration = vec3<f32>(a[0], a[1], a[2]);
         ev.angular_acceleration = vec3<f32>(a[3], a[4], a[5]);
         ev.tower_acceleration = vec4<f32>(a[6], a[7], a[8], a[9]);
-        for (var i = 0u; i < BLADE_COORDINATES; i++) {
-            ev.blade_acceleration[i / BLADE_MODES][i % BLADE_MODES] = a[SYSTEM_DOFS + i];
-        }
-        ev.rotor_acceleration = a[FLEXIBLE_DOFS];
+        ev.blade_acceleration = solved.blades;
+        ev.rotor_acceleration = solved.spin;
     } else {
         let b = array<f32, SYSTEM_DOFS>(
             loads.force.x, loads.force.y, loads.force.z,
@@ -278,117 +268,118 @@ fn blade_terms(input: BemInput, rot: mat3x3<f32>, x: StateGpu, aero: mat3x3<f32>
     return t;
 }
 
-alias MatSpin = array<array<f32, SPIN_DOFS>, SPIN_DOFS>;
-
-// The mass matrix over the platform, the tower, the blades and the rotor's spin
-// (src/model/coupled.rs `flexible_mass` bordered as `blade_accelerations`): `inner` the
-// 10 x 10 `system_matrix`, the blades' block M, their coupling [R S; R H] to the platform and
-// t_a·S + ω_a·(H − top × S) to the tower (ω_a without its part about the shaft), the spin row
-// [0 … G … J] with the tower top's turn about the shaft w_a = x_s·ω_a in the spin's and the
-// blades' rows (not symmetric: solved by `lu_solve`); the slots beyond the rotor's blades
-// are the identity's.
-fn spin_system(inner: MatSys, rot: mat3x3<f32>, t: BladeTerms, inertia: f32) -> MatSpin {
-    let b = sim.blades;
-    let tw = sim.tower;
-    let shaft = b.shaft.xyz;
-    var m: MatSpin;
-    for (var i = 0u; i < SPIN_DOFS; i++) {
-        m[i][i] = 1.0;
-    }
-    for (var i = 0u; i < SYSTEM_DOFS; i++) {
-        for (var j = 0u; j < SYSTEM_DOFS; j++) {
-            m[i][j] = inner[i][j];
-        }
-    }
-    m[FLEXIBLE_DOFS][FLEXIBLE_DOFS] = inertia;
-    for (var k = 0u; k < b.num_blades; k++) {
-        let at = SYSTEM_DOFS + BLADE_MODES * k;
-        for (var i = 0u; i < BLADE_MODES; i++) {
-            for (var j = 0u; j < BLADE_MODES; j++) {
-                m[at + i][at + j] = b.mass[j][i];
-            }
-        }
-        for (var n = 0u; n < BLADE_MODES; n++) {
-            let s = t.first[k][n];
-            let h = t.angular[k][n];
-            let rs = rot * s;
-            let rh = rot * h;
-            let c = at + n;
-            for (var i = 0u; i < 3u; i++) {
-                m[i][c] = rs[i];
-                m[c][i] = rs[i];
-                m[3u + i][c] = rh[i];
-                m[c][3u + i] = rh[i];
-            }
-            if tw.enabled != 0u {
-                for (var a = 0u; a < 4u; a++) {
-                    let w = tw.top_rotation[a].xyz - shaft * dot(shaft, tw.top_rotation[a].xyz);
-                    let v = dot(tw.top_translation[a].xyz, s) + dot(w, h - cross(tw.top.xyz, s));
-                    m[6u + a][c] = v;
-                    m[c][6u + a] = v;
-                }
-            }
-            m[c][FLEXIBLE_DOFS] = t.spin[k][n];
-            m[FLEXIBLE_DOFS][c] = t.spin[k][n];
-        }
-    }
-    if tw.enabled != 0u {
-        for (var a = 0u; a < 4u; a++) {
-            let w = dot(shaft, tw.top_rotation[a].xyz);
-            m[FLEXIBLE_DOFS][6u + a] = inertia * w;
-            for (var k = 0u; k < b.num_blades; k++) {
-                for (var n = 0u; n < BLADE_MODES; n++) {
-                    m[SYSTEM_DOFS + BLADE_MODES * k + n][6u + a] += t.spin[k][n] * w;
-                }
-            }
-        }
-    }
-    return m;
-}
-
-struct SpinSolution {
-    x: array<f32, SPIN_DOFS>,
+// What `blade_solve` gives: the platform's and the tower's accelerations (`x`, as
+// `cholesky_solve`), the blades' (column k blade k's) and the rotor's spin acceleration.
+struct BladeSolution {
+    x: array<f32, SYSTEM_DOFS>,
+    blades: mat3x3<f32>,
+    spin: f32,
     ok: bool,
 }
 
-// m x = b by Gaussian elimination with partial pivoting (the CPU's LU, nalgebra `lu`); not
-// ok when a pivot is zero.
-fn lu_solve(m_in: MatSpin, b_in: array<f32, SPIN_DOFS>) -> SpinSolution {
-    var m = m_in;
-    var b = b_in;
-    var ok = true;
-    for (var k = 0u; k < SPIN_DOFS; k++) {
-        var p = k;
-        for (var i = k + 1u; i < SPIN_DOFS; i++) {
-            if abs(m[i][k]) > abs(m[p][k]) {
-                p = i;
+// Blade k's coupling to the platform and the tower, column n mode n's (rows 0..10 of the CPU's
+// `flexible_mass` in the blade's column): [R S_n; R H_n; t_a·S_n + ω_a·(H_n − top × S_n)], ω_a
+// without its part about the shaft (zero rows for a rigid tower).
+fn blade_coupling(rot: mat3x3<f32>, t: BladeTerms, k: u32) -> array<array<f32, SYSTEM_DOFS>, 3> {
+    let tw = sim.tower;
+    let shaft = sim.blades.shaft.xyz;
+    var c: array<array<f32, SYSTEM_DOFS>, 3>;
+    for (var n = 0u; n < BLADE_MODES; n++) {
+        let s = t.first[k][n];
+        let h = t.angular[k][n];
+        let rs = rot * s;
+        let rh = rot * h;
+        for (var i = 0u; i < 3u; i++) {
+            c[n][i] = rs[i];
+            c[n][3u + i] = rh[i];
+        }
+        if tw.enabled != 0u {
+            for (var a = 0u; a < 4u; a++) {
+                let w = tw.top_rotation[a].xyz - shaft * dot(shaft, tw.top_rotation[a].xyz);
+                c[n][6u + a] = dot(tw.top_translation[a].xyz, s) + dot(w, h - cross(tw.top.xyz, s));
             }
         }
-        let row = m[k];
-        m[k] = m[p];
-        m[p] = row;
-        let v = b[k];
-        b[k] = b[p];
-        b[p] = v;
-        let pivot = m[k][k];
-        ok = ok && abs(pivot) > 0.0;
-        let inverse = 1.0 / select(1.0, pivot, pivot != 0.0);
-        for (var i = k + 1u; i < SPIN_DOFS; i++) {
-            let factor = m[i][k] * inverse;
-            for (var j = k; j < SPIN_DOFS; j++) {
-                m[i][j] -= factor * m[k][j];
+    }
+    return c;
+}
+
+// The inverse of a 3 x 3 matrix by its columns' cross products (the blades' modal mass M,
+// positive definite; the identity's row for a mode off).
+fn inverse3(m: mat3x3<f32>) -> mat3x3<f32> {
+    let r = mat3x3<f32>(cross(m[1], m[2]), cross(m[2], m[0]), cross(m[0], m[1]));
+    return transpose(r) * (1.0 / dot(m[0], r[0]));
+}
+
+// The CPU's `blade_accelerations` solve (platform 6, tower 4, blades 9, spin 1; src/model/
+// coupled.rs has the matrix and why the tower top's turn about the shaft makes it
+// non-symmetric), here by eliminating the blades and the spin first: with u = (a, α, q̈_t),
+// blade k's rows `C_k u + M q̈_k + G_k Ω̇ = Q_k` (C_k = B_kᵀ + G_k ŵᵀ, B_k its
+// `blade_coupling`, ŵ = (0, x_s·ω_a) the tower top's turn about the shaft) and the spin's
+// `J ŵ·u + Σ G_k·q̈_k + J Ω̇ = τ`, the platform's and the tower's rows `A u + Σ B_k q̈_k = f`
+// reduce to the symmetric positive-definite
+//   (A − Σ_k B_k M⁻¹ B_kᵀ − b bᵀ / j) u = f − Σ_k B_k M⁻¹ Q_k + b z₀,
+//   b = Σ_k B_k M⁻¹ G_k,   j = J − Σ_k G_k·M⁻¹ G_k,   z₀ = (τ − Σ_k G_k·M⁻¹ Q_k) / j,
+// (the ŵ terms cancel: they only move the spin to the nacelle's frame), solved by
+// `cholesky_solve`; then Ω̇ = z₀ + b·u / j − ŵ·u and q̈_k = M⁻¹ (Q_k − B_kᵀ u − G_k (ŵ·u + Ω̇)).
+// The same solution as the CPU's 20 x 20 LU to rounding, with 10 x 10 and 3 x 3 matrices only
+// (a 20 x 20 array in the kernel took lavapipe minutes to compile). `inner` is the 10 x 10
+// `system_matrix`, `f` its right-hand side, `torque` τ = J Ω̇ of the shaft's own equation.
+fn blade_solve(inner: MatSys, f: array<f32, SYSTEM_DOFS>, rot: mat3x3<f32>, t: BladeTerms, inertia: f32, torque: f32) -> BladeSolution {
+    let minv = inverse3(columns3(sim.blades.mass));
+    var reduced = inner;
+    var rhs = f;
+    var b: array<f32, SYSTEM_DOFS>;
+    var gg = 0.0;
+    var gq = 0.0;
+    for (var k = 0u; k < sim.blades.num_blades; k++) {
+        let c = blade_coupling(rot, t, k);
+        let h = minv * t.spin[k];
+        let mq = minv * t.forces[k];
+        gg += dot(t.spin[k], h);
+        gq += dot(t.spin[k], mq);
+        for (var i = 0u; i < SYSTEM_DOFS; i++) {
+            let ci = vec3<f32>(c[0][i], c[1][i], c[2][i]);
+            let wi = minv * ci;
+            for (var j = 0u; j < SYSTEM_DOFS; j++) {
+                reduced[i][j] -= dot(wi, vec3<f32>(c[0][j], c[1][j], c[2][j]));
             }
-            b[i] -= factor * b[k];
+            b[i] += dot(ci, h);
+            rhs[i] -= dot(ci, mq);
         }
     }
-    var x: array<f32, SPIN_DOFS>;
-    for (var n = 0u; n < SPIN_DOFS; n++) {
-        let i = SPIN_DOFS - 1u - n;
-        var s = b[i];
-        for (var j = i + 1u; j < SPIN_DOFS; j++) {
-            s -= m[i][j] * x[j];
+    let j_spin = inertia - gg;
+    let z0 = (torque - gq) / j_spin;
+    for (var i = 0u; i < SYSTEM_DOFS; i++) {
+        for (var j = 0u; j < SYSTEM_DOFS; j++) {
+            reduced[i][j] -= b[i] * b[j] / j_spin;
         }
-        x[i] = s / select(1.0, m[i][i], m[i][i] != 0.0);
+        rhs[i] += b[i] * z0;
     }
-    return SpinSolution(x, ok);
+    let solved = cholesky_solve(reduced, rhs);
+    var out: BladeSolution;
+    out.x = solved.x;
+    out.ok = solved.ok && j_spin > 0.0;
+    let u = solved.x;
+    var bu = 0.0;
+    for (var i = 0u; i < SYSTEM_DOFS; i++) {
+        bu += b[i] * u[i];
+    }
+    var turn = 0.0;
+    if sim.tower.enabled != 0u {
+        let shaft = sim.blades.shaft.xyz;
+        for (var a = 0u; a < 4u; a++) {
+            turn += dot(shaft, sim.tower.top_rotation[a].xyz) * u[6u + a];
+        }
+    }
+    let absolute = z0 + bu / j_spin;
+    out.spin = absolute - turn;
+    for (var k = 0u; k < sim.blades.num_blades; k++) {
+        let c = blade_coupling(rot, t, k);
+        var cu = vec3<f32>(0.0);
+        for (var i = 0u; i < SYSTEM_DOFS; i++) {
+            cu += vec3<f32>(c[0][i], c[1][i], c[2][i]) * u[i];
+        }
+        out.blades[k] = minv * (t.forces[k] - cu - t.spin[k] * absolute);
+    }
+    return out;
 }

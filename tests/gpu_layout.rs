@@ -279,10 +279,10 @@ fn rust_layouts() -> Vec<RustLayout> {
             blades
         }),
         rust_layout!(BladesGpu {
-            enabled,
             num_blades,
             _pad0,
             _pad1,
+            _pad2,
             shaft,
             mass,
             stiffness,

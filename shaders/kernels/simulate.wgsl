@@ -127,7 +127,7 @@ fn channel_values(r: u32, t: u32, x: StateGpu, cmd: Commands, ev: Derivative) ->
     v[CH_Wind1VelZ] = hub.z;
     v[CH_LSShftTq] = lss_torque / 1e3;
     var root = blade_root_moments(input, ev.rotor, transpose(nacelle_rot) * specific);
-    if sim.blades.enabled != 0u {
+    if FLEXIBLE_BLADES {
         root += flexible_root_moments(input, ev, transpose(nacelle_rot) * specific, x);
     }
     v[CH_RootMxb1] = root.x / 1e3;
@@ -182,7 +182,7 @@ fn channel_values(r: u32, t: u32, x: StateGpu, cmd: Commands, ev: Derivative) ->
             v[at + 2u + a] = x.tower[a];
         }
     }
-    if sim.blades.enabled != 0u {
+    if FLEXIBLE_BLADES {
         // src/channels.rs BLADE_CHANNELS: OoPDefl1, IPDefl1, TipDxc1, TipDyc1, Q_BF1 .. Q_BE1.
         let at = FIXED_CHANNELS + 2u * sim.lines + select(0u, TOWER_CHANNEL_COUNT, sim.tower.enabled != 0u);
         let q = x.blade[0].xyz;
@@ -491,7 +491,7 @@ fn complete_request(r: u32, s: ptr<function, SimState>, req: Request, loads: Loa
         }
     }
     // After the aerodynamic states: the CPU's state order (the blades' last).
-    if (*s).status == SIM_RUNNING && sim.blades.enabled != 0u {
+    if (*s).status == SIM_RUNNING && FLEXIBLE_BLADES {
         let bad = blade_not_finite(next);
         if bad >= 0 {
             fail(s, SIM_CAUSE_NOT_FINITE, f32(bad), (*s).step + 1u);

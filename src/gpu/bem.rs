@@ -27,10 +27,9 @@ use crate::gpu::constants::{
 };
 use crate::gpu::context::{GpuContext, GpuError};
 use crate::gpu::layout::{
-    BEM_AXIAL_DRAG, BEM_DYNAMIC_INFLOW, BEM_FLEXIBLE_BLADES, BEM_HUB_LOSS, BEM_SKEWED_WAKE,
-    BEM_SWIRL, BEM_TANGENTIAL_DRAG, BEM_TIP_LOSS, BEM_TOWER_POTENTIAL, BEM_TOWER_SHADOW,
-    BEM_UNSTEADY_AIRFOIL, BemInput, BemOutput, BemParams, BladeElementGpu, ElementOutput, NO_POLAR,
-    PolarGpu, PolarRow,
+    BEM_AXIAL_DRAG, BEM_DYNAMIC_INFLOW, BEM_HUB_LOSS, BEM_SKEWED_WAKE, BEM_SWIRL,
+    BEM_TANGENTIAL_DRAG, BEM_TIP_LOSS, BEM_TOWER_POTENTIAL, BEM_TOWER_SHADOW, BEM_UNSTEADY_AIRFOIL,
+    BemInput, BemOutput, BemParams, BladeElementGpu, ElementOutput, NO_POLAR, PolarGpu, PolarRow,
 };
 use crate::model::airfoil::Polar;
 use crate::model::bem::{BRENT_ITERATIONS, MIN_VELOCITY, Rotor};
@@ -260,7 +259,8 @@ impl RotorData {
     }
 
     /// [`Self::new`] with the flexible `blades`' shapes at the elements
-    /// ([`BladeElementGpu::shapes`], [`BEM_FLEXIBLE_BLADES`]); rigid blades for `None`.
+    /// ([`BladeElementGpu::shapes`], read by the simulation kernel compiled with its
+    /// `FLEXIBLE_BLADES`); zero shapes for `None`.
     pub fn with_blades(
         ctx: &GpuContext,
         rotor: &Rotor,
@@ -295,8 +295,7 @@ impl RotorData {
                 | flag(tower.models.potential, BEM_TOWER_POTENTIAL)
                 | flag(tower.models.shadow, BEM_TOWER_SHADOW)
                 | flag(rotor.dynamic_inflow, BEM_DYNAMIC_INFLOW)
-                | flag(!rotor.unsteady_airfoils.is_empty(), BEM_UNSTEADY_AIRFOIL)
-                | flag(blades.is_some(), BEM_FLEXIBLE_BLADES),
+                | flag(!rotor.unsteady_airfoils.is_empty(), BEM_UNSTEADY_AIRFOIL),
             hub_radius: rotor.hub_radius as f32,
             tip_radius: rotor.tip_radius as f32,
             precone: rotor.precone as f32,

@@ -393,10 +393,6 @@ pub const BEM_DYNAMIC_INFLOW: u32 = 256;
 /// unsteady data from the states of `shaders/unsteady_airfoil.wgsl` (the ensemble kernel only:
 /// the standalone kernel gives the static polar's, as `bem::rotor_loads` without states).
 pub const BEM_UNSTEADY_AIRFOIL: u32 = 512;
-/// [`BemParams::flags`]: the flexible blades' deflection at each element
-/// ([`BladeElementGpu::shapes`]) moves it and enters its relative wind, and the rotor sums
-/// collect the blades' modal forces (`shaders/bem.wgsl` `rotor_sum`).
-pub const BEM_FLEXIBLE_BLADES: u32 = 1024;
 
 /// One blade element, f32 ([`BladeElement`](crate::model::bem::BladeElement)).
 #[repr(C)]
@@ -757,21 +753,22 @@ pub struct SimParams {
     pub blades: BladesGpu,
 }
 
-/// The flexible blades' data ([`crate::model::structure::blade::FlexibleBlades`]), f32: every
+/// The flexible blades' data ([`crate::model::structure::blade::FlexibleBlades`]; the kernel
+/// compiled with them on, `shaders/bem.wgsl`'s `FLEXIBLE_BLADES`), f32: every
 /// 3 × 3 matrix over the modes (flap 1, flap 2, edge 1) as its three columns (w unused),
 /// every per-mode (Φ, Ψ) pair as one vec4 per mode (x Φ, y Ψ); the shapes at the elements are
 /// [`BladeElementGpu::shapes`].
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
 pub struct BladesGpu {
-    /// 1 when any blade mode is a DOF.
-    pub enabled: u32,
     /// Blades on the rotor.
     pub num_blades: u32,
     /// Padding.
     pub _pad0: u32,
     /// Padding.
     pub _pad1: u32,
+    /// Padding.
+    pub _pad2: u32,
     /// The shaft axis x_s, body frame (w unused).
     pub shaft: [f32; 4],
     /// Generalised mass M (the identity's row for a mode off).

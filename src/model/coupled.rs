@@ -998,7 +998,7 @@ pub fn flexible_mass_matrix(
 }
 
 /// DOFs of [`blade_accelerations`]' solve: [`FLEXIBLE_DOFS`] and the rotor's spin.
-pub const SPIN_DOFS: usize = FLEXIBLE_DOFS + 1;
+const SPIN_DOFS: usize = FLEXIBLE_DOFS + 1;
 
 /// The accelerations of [`blade_accelerations`]: the PRP's, its angular one, the tower's and
 /// the blades' modal ones and the rotor's (`None` when it is locked).

@@ -141,9 +141,19 @@ impl Default for GpuSettings {
 pub struct Simulator {
     ctx: GpuContext,
     pipeline: wgpu::ComputePipeline,
+    /// The kernel with [`FLEXIBLE_BLADES`] on, compiled at the first scenario with blade DOFs
+    /// (the blades' code makes lavapipe's compile minutes long, so the rigid blades' kernel
+    /// goes without it).
+    blades_pipeline: std::sync::Arc<std::sync::OnceLock<wgpu::ComputePipeline>>,
+    /// The entry point and its decomposition's override, to compile the blades' kernel.
+    entry: (&'static str, (&'static str, f64)),
     decomposition: Decomposition,
     settings: GpuSettings,
 }
+
+/// The kernels' pipeline-overridable switch of the flexible blades (`shaders/bem.wgsl`):
+/// their code is compiled only into the kernel that runs them.
+pub const FLEXIBLE_BLADES: &str = "FLEXIBLE_BLADES";
 
 impl Simulator {
     /// Compiles the kernel for `ctx`'s adapter with its default decomposition (once:
@@ -173,18 +183,30 @@ impl Simulator {
                 (kernels::SIMULATE_WORKGROUP, ("LANES", lanes))
             }
         };
-        let pipeline = compute_pipeline_with(
-            ctx,
-            "simulate",
-            &simulation_source(entry),
-            &[(constant.0, constant.1 as f64)],
-        );
+        let override_ = (constant.0, constant.1 as f64);
+        let pipeline =
+            compute_pipeline_with(ctx, "simulate", &simulation_source(entry), &[override_]);
         Self {
             ctx: ctx.clone(),
             pipeline,
+            blades_pipeline: Default::default(),
+            entry: (entry, override_),
             decomposition,
             settings: GpuSettings::default(),
         }
+    }
+
+    /// The kernel for a scenario with (`blades`) or without flexible blades.
+    fn pipeline(&self, blades: bool) -> &wgpu::ComputePipeline {
+        if !blades {
+            return &self.pipeline;
+        }
+        self.blades_pipeline.get_or_init(|| {
+            let (entry, constant) = self.entry;
+            let source = simulation_source(entry);
+            let overrides = [constant, (FLEXIBLE_BLADES, 1.0)];
+            compute_pipeline_with(&self.ctx, "simulate with blades", &source, &overrides)
+        })
     }
 
     /// The same compiled kernel, run with `settings`.
@@ -424,6 +446,7 @@ impl Simulator {
         let environment = self.environment_group(b, fields)?;
         let out = self.outputs(b)?;
         let io = self.bind_group(
+            b,
             IO_GROUP,
             "simulate io",
             &[
@@ -459,13 +482,16 @@ impl Simulator {
         Ok(readback)
     }
 
+    /// Batch `b`'s bind group `group` (of its kernel's layout, `layout: None`).
     fn bind_group(
         &self,
+        b: &Batch,
         group: u32,
         label: &str,
         entries: &[wgpu::BindGroupEntry],
     ) -> wgpu::BindGroup {
-        bind_group(&self.ctx, &self.pipeline, group, label, entries)
+        let pipeline = self.pipeline(b.sys.blades.is_some());
+        bind_group(&self.ctx, pipeline, group, label, entries)
     }
 
     /// Dispatches until every realisation has had the loop iterations of the whole run:
@@ -531,7 +557,8 @@ impl Simulator {
                 environment.load(ctx, fields, next_load as u64);
                 next_load += 1;
             }
-            let encoder = encode_dispatches(ctx, &self.pipeline, &groups, workgroups, end - start);
+            let pipeline = self.pipeline(b.sys.blades.is_some());
+            let encoder = encode_dispatches(ctx, pipeline, &groups, workgroups, end - start);
             ctx.queue.submit([encoder.finish()]);
         }
         Ok(())

@@ -160,7 +160,7 @@ fn blade_vectors(x: &coupled::State, first: usize) -> [[f32; 4]; MAX_BLADES] {
 }
 
 impl BladesGpu {
-    /// `blades`, f32; all zero (disabled) for rigid blades.
+    /// `blades`, f32; all zero for rigid blades.
     pub fn new(blades: Option<&FlexibleBlades>) -> Self {
         let Some(b) = blades else {
             return Self::default();
@@ -173,7 +173,6 @@ impl BladesGpu {
         };
         let products = b.products.map(|m| columns(&m));
         Self {
-            enabled: 1,
             num_blades: b.num_blades as u32,
             shaft: [b.shaft.x as f32, b.shaft.y as f32, b.shaft.z as f32, 0.0],
             mass: columns(&b.mass),
@@ -378,7 +377,7 @@ impl Simulator {
             entry(SIM_BINDING, &sim),
             entry(FATIGUE_CHANNELS_BINDING, &fatigue),
         ]);
-        Ok(self.bind_group(MODEL_GROUP, "simulate model", &entries))
+        Ok(self.bind_group(b, MODEL_GROUP, "simulate model", &entries))
     }
 
     /// The environment group: the realisations' seas, wind records and full fields (their
@@ -411,7 +410,7 @@ impl Simulator {
             entry(FIELDS_BINDING, &table),
             entry(FIELD_SAMPLES_BINDING, &chunks),
         ]);
-        let group = self.bind_group(ENVIRONMENT_GROUP, "simulate environment", &entries);
+        let group = self.bind_group(b, ENVIRONMENT_GROUP, "simulate environment", &entries);
         Ok(Environment {
             group,
             table,
