@@ -6,7 +6,9 @@ use crate::gpu::layout::{
     ChannelStats, FieldGpu, LineOutput, SeaGpu, SimState, TurningMeta, WaveComponentGpu, WindGpu,
 };
 
-/// Device bytes one realisation needs (its series not counted): its state, statistics of
+/// Device bytes one realisation needs (its series not counted): its state (672 B: the start
+/// of the step, the RK4 sum and the last stage's derivative, each with the blades' 18 states
+/// vec4-padded, 288 B of the 672 whether the blades are on or not), statistics of
 /// `channels`, turning points of `fatigue` channels, the mooring scratch of `lines`, the BEM
 /// warm start of `blade_elements`, `components` wave components and `wind_samples` f32 of
 /// wind: a hub-point record's samples, or a full field's two chunk slots
