@@ -183,44 +183,36 @@ fn derivative(r: u32, time: Time, t: f32, x: StateGpu, cmd: Commands, parts: Loa
         let shaft_moment = gyroscopic + shaft * spin.y;
         modal = tower_forces(rotor, shaft_moment, rot, omega, x.tower) + tower_restoring(x);
     }
+    var terms: BladeTerms;
     if FLEXIBLE_BLADES {
-        let terms = blade_terms(input, rot, x, ev.rotor.modal);
+        terms = blade_terms(input, rot, x, ev.rotor.modal);
         loads.moment += cross(rot * terms.shift, vec3<f32>(0.0, 0.0, -sim.gravity));
+    }
+    let b = array<f32, SYSTEM_DOFS>(
+        loads.force.x, loads.force.y, loads.force.z,
+        loads.moment.x, loads.moment.y, loads.moment.z,
+        modal.x, modal.y, modal.z, modal.w,
+    );
+    var solved: Solution;
+    if FLEXIBLE_BLADES {
         // The spin equation `J Ω̇ = torque` of `shaft_accelerations`, now with the edges'
         // inertia on it; the platform keeps that solve's spin-up moment (as the CPU).
         let inertia = select(sim.shaft_inertia, sim.rotor_inertia, sim.torsion != 0u);
-        let f = array<f32, SYSTEM_DOFS>(
-            loads.force.x, loads.force.y, loads.force.z,
-            loads.moment.x, loads.moment.y, loads.moment.z,
-            modal.x, modal.y, modal.z, modal.w,
-        );
-        let solved = blade_solve(system_matrix(mass, rot), f, rot, terms, inertia, inertia * ev.rotor_acceleration);
-        if !solved.ok {
-            ev.cause = SIM_CAUSE_SINGULAR;
-            return ev;
-        }
-        let a = solved.x;
-        ev.acceleration = vec3<f32>(a[0], a[1], a[2]);
-        ev.angular_acceleration = vec3<f32>(a[3], a[4], a[5]);
-        ev.tower_acceleration = vec4<f32>(a[6], a[7], a[8], a[9]);
-        ev.blade_acceleration = solved.blades;
-        ev.rotor_acceleration = solved.spin;
+        let flexible = blade_solve(system_matrix(mass, rot), b, rot, terms, inertia, inertia * ev.rotor_acceleration);
+        solved = flexible.solution;
+        ev.blade_acceleration = flexible.blades;
+        ev.rotor_acceleration = flexible.spin;
     } else {
-        let b = array<f32, SYSTEM_DOFS>(
-            loads.force.x, loads.force.y, loads.force.z,
-            loads.moment.x, loads.moment.y, loads.moment.z,
-            modal.x, modal.y, modal.z, modal.w,
-        );
-        let solved = cholesky_solve(system_matrix(mass, rot), b);
-        if !solved.ok {
-            ev.cause = SIM_CAUSE_SINGULAR;
-            return ev;
-        }
-        let a = solved.x;
-        ev.acceleration = vec3<f32>(a[0], a[1], a[2]);
-        ev.angular_acceleration = vec3<f32>(a[3], a[4], a[5]);
-        ev.tower_acceleration = vec4<f32>(a[6], a[7], a[8], a[9]);
+        solved = cholesky_solve(system_matrix(mass, rot), b);
     }
+    if !solved.ok {
+        ev.cause = SIM_CAUSE_SINGULAR;
+        return ev;
+    }
+    let a = solved.x;
+    ev.acceleration = vec3<f32>(a[0], a[1], a[2]);
+    ev.angular_acceleration = vec3<f32>(a[3], a[4], a[5]);
+    ev.tower_acceleration = vec4<f32>(a[6], a[7], a[8], a[9]);
     let q_dot = blade_states(x).rate;
     let q_ddot = ev.blade_acceleration;
     ev.dx = StateGpu(
@@ -268,13 +260,12 @@ fn blade_terms(input: BemInput, rot: mat3x3<f32>, x: StateGpu, aero: mat3x3<f32>
     return t;
 }
 
-// What `blade_solve` gives: the platform's and the tower's accelerations (`x`, as
-// `cholesky_solve`), the blades' (column k blade k's) and the rotor's spin acceleration.
+// What `blade_solve` gives: the platform's and the tower's accelerations (as
+// `cholesky_solve`'s), the blades' (column k blade k's) and the rotor's spin acceleration.
 struct BladeSolution {
-    x: array<f32, SYSTEM_DOFS>,
+    solution: Solution,
     blades: mat3x3<f32>,
     spin: f32,
-    ok: bool,
 }
 
 // Blade k's coupling to the platform and the tower, column n mode n's (rows 0..10 of the CPU's
@@ -357,8 +348,7 @@ fn blade_solve(inner: MatSys, f: array<f32, SYSTEM_DOFS>, rot: mat3x3<f32>, t: B
     }
     let solved = cholesky_solve(reduced, rhs);
     var out: BladeSolution;
-    out.x = solved.x;
-    out.ok = solved.ok && j_spin > 0.0;
+    out.solution = Solution(solved.x, solved.ok && j_spin > 0.0);
     let u = solved.x;
     var bu = 0.0;
     for (var i = 0u; i < SYSTEM_DOFS; i++) {

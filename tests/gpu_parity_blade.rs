@@ -14,15 +14,15 @@
 
 mod common;
 
-use common::check::{Worst, largest, smallest, zip};
+use common::check::{Worst, largest, zip};
 use common::{
-    DECOMPOSITIONS, RuntimeDir, context, cpu_first_step, del_parity, kept_series, range_difference,
-    run_kept, seed,
+    DECOMPOSITIONS, RuntimeDir, compare_group, context, cpu_first_step, del_parity,
+    range_difference, run_kept, seed,
 };
 use fowt::backend::{self, Backend, Choice};
 use fowt::channels::{BLADE_CHANNELS, PLATFORM_DOFS, TOWER_CHANNELS};
 use fowt::cpu::CpuRunner;
-use fowt::ensemble::{Prepared, Realisation, prepare_batch};
+use fowt::ensemble::{Prepared, prepare_batch};
 use fowt::gpu::simulation::Simulator;
 use fowt::model::coupled::{self, BLADE, BLADE_RATE};
 use fowt::model::structure::blade::BLADE_COORDINATES;
@@ -116,31 +116,6 @@ fn one_step(sim: &Simulator, seed: u64) {
     }
 }
 
-/// Each channel of `group` within [`PARITY`] of the largest range of the group's channels
-/// over the realisation (tests/gpu_parity_structure.rs `compare_group`).
-fn compare_group(gpu: &[Realisation], cpu: &[Realisation], group: &[&str]) {
-    let range = |r: &Realisation, channel: &str| {
-        let what = format!("{channel} CPU samples of realisation {}", r.index);
-        let x = kept_series(r, channel);
-        largest(&what, x.iter().copied()) - smallest(&what, x.iter().copied())
-    };
-    for channel in group {
-        let mut worst = Worst::new(format!(
-            "{channel}, of its group's largest range (realisation, sample)"
-        ));
-        for (g, c) in zip("realisations", gpu, cpu) {
-            assert_eq!(g.index, c.index, "realisation order");
-            let scale = largest("ranges", group.iter().map(|k| range(c, k)));
-            let samples = zip(channel, kept_series(g, channel), kept_series(c, channel));
-            for (k, (a, b)) in samples.enumerate() {
-                worst.compare(*a, *b, scale.max(f64::MIN_POSITIVE), (g.index, k));
-            }
-        }
-        println!("{worst}");
-        worst.assert_within(PARITY);
-    }
-}
-
 #[test]
 fn flexible_blade_states_trajectories_and_dels_match_the_cpu() {
     let _runtime = RuntimeDir::set("gpu_parity_blade");
@@ -178,13 +153,13 @@ fn flexible_blade_states_trajectories_and_dels_match_the_cpu() {
         println!("GPU {:.1} s wall", started.elapsed().as_secs_f64());
         // The tip deflections of blade 1 (out of and in plane, the same pair twice) and its
         // modal coordinates, each group of its kind's largest range.
-        compare_group(&gpu, &cpu, &BLADE_CHANNELS[..4]);
-        compare_group(&gpu, &cpu, &BLADE_CHANNELS[4..]);
-        compare_group(&gpu, &cpu, &["RootMxb1", "RootMyb1"]);
-        compare_group(&gpu, &cpu, &PLATFORM_DOFS[..3]);
-        compare_group(&gpu, &cpu, &PLATFORM_DOFS[3..]);
-        compare_group(&gpu, &cpu, &TOWER_CHANNELS);
-        compare_group(&gpu, &cpu, &["RotSpeed"]);
+        compare_group(&gpu, &cpu, &BLADE_CHANNELS[..4], PARITY);
+        compare_group(&gpu, &cpu, &BLADE_CHANNELS[4..], PARITY);
+        compare_group(&gpu, &cpu, &["RootMxb1", "RootMyb1"], PARITY);
+        compare_group(&gpu, &cpu, &PLATFORM_DOFS[..3], PARITY);
+        compare_group(&gpu, &cpu, &PLATFORM_DOFS[3..], PARITY);
+        compare_group(&gpu, &cpu, &TOWER_CHANNELS, PARITY);
+        compare_group(&gpu, &cpu, &["RotSpeed"], PARITY);
         // DELs as tests/gpu_parity_step.rs: 1e-2 relative (RootMyb1 now from the flexible
         // blade).
         let worst = del_parity("20 s", &gpu, &cpu);

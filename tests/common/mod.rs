@@ -333,3 +333,35 @@ pub fn option_trajectories(
         })
         .collect()
 }
+
+/// Each channel of `group` of the kept runs `gpu` and `cpu` within `bound` of the largest
+/// range of the group's channels over the realisation on the CPU (the scale of
+/// tests/gpu_parity_step.rs `trajectories`: a weakly excited channel carries the error of its
+/// group's large ones).
+pub fn compare_group(
+    gpu: &[fowt::ensemble::Realisation],
+    cpu: &[fowt::ensemble::Realisation],
+    group: &[&str],
+    bound: f64,
+) {
+    let range = |r: &fowt::ensemble::Realisation, channel: &str| {
+        let what = format!("{channel} CPU samples of realisation {}", r.index);
+        let x = kept_series(r, channel);
+        check::largest(&what, x.iter().copied()) - check::smallest(&what, x.iter().copied())
+    };
+    for channel in group {
+        let mut worst = check::Worst::new(format!(
+            "{channel}, of its group's largest range (realisation, sample)"
+        ));
+        for (g, c) in check::zip("realisations", gpu, cpu) {
+            assert_eq!(g.index, c.index, "realisation order");
+            let scale = check::largest("ranges", group.iter().map(|k| range(c, k)));
+            let samples = check::zip(channel, kept_series(g, channel), kept_series(c, channel));
+            for (k, (a, b)) in samples.enumerate() {
+                worst.compare(*a, *b, scale.max(f64::MIN_POSITIVE), (g.index, k));
+            }
+        }
+        println!("{worst}");
+        worst.assert_within(bound);
+    }
+}
