@@ -36,10 +36,13 @@ const REALISATIONS: u64 = 2;
 /// The trajectories' bound, of the largest range of the channel's group over the
 /// realisation: tests/gpu_parity_step.rs `trajectories`' and tests/gpu_parity_structure.rs'
 /// 1e-3 (f32 rounding carried through the coupled state; the blades' loads are the element
-/// forces the BEM parity bounds and gravity's, from the same f32 inputs).
+/// forces the BEM parity bounds and gravity's, from the same f32 inputs). Measured (seeds 7,
+/// 11 and one clock seed, both decompositions): ≤ 4.0e-5 (PtfmPitch), the blade channels ≤ 3.2e-5
+/// (OoPDefl1), RootMxb1/RootMyb1 ≤ 2.4e-5; the DELs ≤ 6.1e-4 relative (bound 1e-2).
 const PARITY: f64 = 1e-3;
 
-/// How far above [`PARITY`] the blades' own effect on the root moments must lie.
+/// How far above [`PARITY`] the blades' own effect on the root moments must lie: measured
+/// 0.078 of the range (RootMxb1) and 0.28 (RootMyb1), 78 and 280 × the bound.
 const EFFECT_MARGIN: f64 = 10.0;
 
 fn load_case(seed: u64, duration: f64, blades: bool) -> Scenario {
@@ -71,6 +74,11 @@ fn load_case(seed: u64, duration: f64, blades: bool) -> Scenario {
 /// the largest |state| (the uploaded start's rounding). The start is settled, so the step's
 /// change is the blades' answer to the turbulence, the waves and the azimuth's turn; a GPU
 /// whose modal forces, couplings or solve were off by the order of that change fails.
+/// Measured: coordinates ≤ 7.7e-7 m (bound 1.1–1.4e-5 m), rates ≤ 3.4e-5 m/s (bound
+/// 1.8–4.4e-4 m/s), both decompositions.
+///
+/// The binary's time on lavapipe: 14–34 s with Mesa's shader cache warm, 82–197 s cold (load
+/// 4–6: the blades' kernels' compile, ≈ 45–115 s for the thread kernel; BENCHMARKS.md).
 fn one_step(sim: &Simulator, seed: u64) {
     let mut s = load_case(seed, 1.0, true);
     // One step, sampled at its ends (the final states are the step's end either way).
