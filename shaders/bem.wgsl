@@ -816,7 +816,9 @@ fn rotor_sum(input: BemInput, r: u32, warm: bool, first: u32, stride: u32, h: f3
         let sol = solve.out;
         bem_phi[slot] = sol.phi;
         if unsteady {
-            aero[aero_slot(r, k, BEM_UNSTEADY_AIRFOIL, AERO_INPUT, n)] = vec4<f32>(sol.alpha, sol.relative_speed, 0.0, 0.0);
+            // .z: the step's first W, which unsteady_airfoil.wgsl `airfoil_take_stage` keeps.
+            let input = aero_slot(r, k, BEM_UNSTEADY_AIRFOIL, AERO_INPUT, n);
+            aero[input] = vec4<f32>(sol.alpha, sol.relative_speed, aero[input].z, 0.0);
         }
         if dynamic {
             aero[aero_slot(r, k, BEM_DYNAMIC_INFLOW, AERO_INPUT, n)] = vec4<f32>(solve.quasi_steady_induced, 0.0, 0.0);

@@ -125,21 +125,74 @@ fn has_unsteady_data(p: u32) -> bool {
     return polars[p].separated != NO_POLAR;
 }
 
-// RK4 stage `stage` (1..4, weight `weight`, evaluated at x + h k_prev) of realisation r's
-// HGM states, after the rotor's evaluation: each element's derivative at the α and W its
-// lane wrote (src/model/coupled.rs `airfoil_derivative`), kept as k_prev and added to the
-// stages' sum; elements without unsteady data keep zero derivatives.
-fn airfoil_take_stage(r: u32, stage: u32, h: f32, weight: f32) {
+// The states' decay rates at the inputs (`HgmAirfoil::rates`).
+fn hgm_rates(p: u32, s: SectionInputs) -> vec4<f32> {
+    let foil = polars[p];
+    let tu = section_tu(s);
+    return vec4<f32>(foil.b1 / tu, foil.b2 / tu, 1.0 / (foil.t_p * tu), 1.0 / (foil.t_f0 * tu));
+}
+
+// [φ₁(z), φ₂(z), φ₃(z)] (src/model/rk4.rs `phi`): the series below PHI_SERIES, the closed
+// forms beyond (no expm1 in WGSL: beyond |z| = 1 exp(z) − 1 loses little).
+fn phi(z: f32) -> vec3<f32> {
+    if abs(z) < PHI_SERIES {
+        var out = vec3<f32>(0.0);
+        var first = 1.0;
+        for (var k = 0u; k < 3u; k++) {
+            // z^j / (j + k + 1)!, from j = 0.
+            first /= f32(k + 1u);
+            var term = first;
+            for (var j = 0u; j < PHI_TERMS; j++) {
+                out[k] += term;
+                term *= z / f32(j + k + 2u);
+            }
+        }
+        return out;
+    }
+    let e = exp(z) - 1.0;
+    return vec3<f32>(e / z, (e - z) / (z * z), (e - z - 0.5 * z * z) / (z * z * z));
+}
+
+// The last combination's weights w₁, w₂, w₄ from φ at −z (`exponential_weights`).
+fn exponential_weights(p: vec3<f32>) -> vec3<f32> {
+    return vec3<f32>(p.x - 3.0 * p.y + 4.0 * p.z, 2.0 * (p.y - 2.0 * p.z), 4.0 * p.z - p.y);
+}
+
+// Stage `stage` (1..4, at x + h k_prev) of realisation r's HGM states after the rotor's
+// evaluation, in the exponential RK4 of the CPU (src/model/rk4.rs `step_from_exponential`,
+// through src/model/coupled.rs `step_from`): each element's derivative k at the α and W its
+// lane wrote, m = k + λ (x_s − xₙ) with λ the rates at the step's first W (kept in the input's
+// .z at stage 1), k_prev = φ₁(−c λ dt) m for the next stage at offset c dt (that stage's
+// state xₙ + c dt k_prev), and 6 w_s m added to the stages' sum (xₙ + dt/6 Σ the step's
+// end: 1, 2, 2, 1 as λ dt → 0); elements without unsteady data keep zero derivatives.
+fn airfoil_take_stage(r: u32, stage: u32, h: f32, dt: f32) {
     let n = bem.blades * bem.elements;
     for (var k = 0u; k < n; k++) {
         let element = elements[k % bem.elements];
         if !has_unsteady_data(element.polar) {
             continue;
         }
-        let section = aero[aero_slot(r, k, BEM_UNSTEADY_AIRFOIL, AERO_INPUT, n)];
+        let input = aero_slot(r, k, BEM_UNSTEADY_AIRFOIL, AERO_INPUT, n);
+        if stage == 1u {
+            aero[input].z = aero[input].y;
+        }
+        let section = aero[input];
         let inputs = rigid_section(section.x, section.y, element.chord);
-        let x = hgm_state(aero_stage_state(r, k, BEM_UNSTEADY_AIRFOIL, h, n));
-        let d = hgm_array(hgm_derivative(element.polar, x, inputs));
-        aero_take_stage(r, k, BEM_UNSTEADY_AIRFOIL, stage, weight, d, n);
+        let rates = hgm_rates(element.polar, rigid_section(section.x, section.z, element.chord));
+        let x = aero_stage_state(r, k, BEM_UNSTEADY_AIRFOIL, h, n);
+        let start = aero[aero_slot(r, k, BEM_UNSTEADY_AIRFOIL, AERO_STATE, n)];
+        let d = hgm_array(hgm_derivative(element.polar, hgm_state(x), inputs));
+        let m = d + rates * (x - start);
+        let next = select(0.5, 1.0, stage == 3u);
+        var slope: vec4<f32>;
+        var sum: vec4<f32>;
+        for (var j = 0u; j < 4u; j++) {
+            slope[j] = phi(-next * rates[j] * dt).x;
+            let w = exponential_weights(phi(-rates[j] * dt));
+            sum[j] = 6.0 * select(select(w.y, w.x, stage == 1u), w.z, stage == 4u) * m[j];
+        }
+        aero[aero_slot(r, k, BEM_UNSTEADY_AIRFOIL, AERO_K_PREV, n)] = slope * m;
+        let at = aero_slot(r, k, BEM_UNSTEADY_AIRFOIL, AERO_K_SUM, n);
+        aero[at] = select(aero[at], vec4<f32>(0.0), stage == 1u) + sum;
     }
 }

@@ -21,14 +21,11 @@ use fowt::scenario::Scenario;
 /// Realisations per run.
 const REALISATIONS: u64 = 2;
 
-/// [`region_3_turbulence`] for 20 s at dt = 0.025 s (the option refuses dt > 0.0368 s:
-/// tests/unsteady_airfoil.rs), with `extra` overrides; turbulence swings each element's α
-/// by degrees.
+/// [`region_3_turbulence`] for 20 s at the default dt = 0.05 s (the HGM states' exponential
+/// step, src/model/rk4.rs `step_from_exponential`: the tip's λ dt ≈ 3.3, where classic RK4
+/// diverged), with `extra` overrides; turbulence swings each element's α by degrees.
 fn load_case(seed: u64, extra: &[&str]) -> Scenario {
-    region_3_turbulence(
-        seed,
-        &[&["simulation.duration=20", "simulation.dt=0.025"], extra].concat(),
-    )
+    region_3_turbulence(seed, &[&["simulation.duration=20"], extra].concat())
 }
 
 /// The option under test.
@@ -36,9 +33,11 @@ const UNSTEADY: &str = "model.aero.unsteady_airfoil=true";
 
 /// Bound on the GPU's difference from the CPU, of the channel's range over the realisation:
 /// the bound of tests/gpu_parity_step.rs's trajectories (f32 rounding carried through the
-/// coupled state), as tests/gpu_parity_inflow.rs. Measured at 16 m/s (seeds 7, 12345,
-/// 1797891933904608158): ≤ 2.3e-5 (RtAeroFxh), ≤ 1.6e-5 (BldPitch1), ≤ 1.8e-5 (RotTorq), the
-/// same in both decompositions (at rated wind, before the switch to 16 m/s: ≤ 2.2e-4).
+/// coupled state), as tests/gpu_parity_inflow.rs. Measured at 16 m/s, dt 0.025 s before the
+/// exponential step (seeds 7, 12345, 1797891933904608158): ≤ 2.3e-5 (RtAeroFxh), ≤ 1.6e-5
+/// (BldPitch1), ≤ 1.8e-5 (RotTorq), the same in both decompositions (at rated wind, before
+/// the switch to 16 m/s: ≤ 2.2e-4); at dt 0.05 s with it (one clock seed): ≤ 1.5e-5
+/// (BldPitch1), ≤ 9.4e-6 (RootMyb1), ≤ 4.6e-6 (RtAeroFxh), both decompositions.
 const PARITY: f64 = 1e-3;
 /// How far above the parity bound the unsteady airfoil's own effect must lie on at least
 /// one channel: a GPU that ignored the HGM states (static polars) would sit at the effect's
@@ -57,17 +56,19 @@ const ALPHA_ERROR: f64 = 3e-5;
 /// element's four states on the GPU against the CPU's step, state by state. Bound for state
 /// j: 4 ulp (f32) of its largest |value| (the uploaded start's rounding) plus its target's
 /// sensitivity to α times ALPHA_ERROR (over one step a state moves at most the whole way to
-/// its target: RK4's factor for λ dt ≤ 1.7 at the tip is 0.73): A₂ ≤ 1 for x₁, x₂ (targets
+/// its target: the exponential step's factor 1 − e^{−λ dt} < 1): A₂ ≤ 1 for x₁, x₂ (targets
 /// A_i α₃₄), the largest C_lα for x₃ (target C_lα (α_E − α₀)) and 1 for x₄ (f_st ∈ [0, 1]
-/// follows x₃ only, second order within a step: a loose bound). Measured (seeds 7, 11,
-/// 12345): x₁ ≤ 6.6e-7, x₂ ≤ 4.3e-6, x₃ ≤ 2.6e-5, x₄ ≤ 1.3e-6 (an element next to the tip),
-/// both decompositions; each state's change over the step 40× its bound or more (5× asserted).
+/// follows x₃ only, second order within a step: a loose bound). Measured at dt 0.025 s with
+/// classic RK4 (seeds 7, 11, 12345): x₁ ≤ 6.6e-7, x₂ ≤ 4.3e-6, x₃ ≤ 2.6e-5, x₄ ≤ 1.3e-6 (an
+/// element next to the tip); at dt 0.05 s with the exponential step (one clock seed, alone
+/// and with dynamic inflow): x₁ ≤ 1.9e-7, x₂ ≤ 8.3e-7, x₃ ≤ 5.9e-6, x₄ ≤ 2.2e-6, both
+/// decompositions; each state's change over the step 50× its bound or more (5× asserted).
 /// With `also` (dynamic inflow) on too, the HGM states' blocks follow the filter's on the
 /// device (src/gpu/simulation/upload.rs `aero_options`).
 fn one_step_states(sim: &Simulator, seed: u64, also: &[&str]) {
     let s = load_case(
         seed,
-        &[&[UNSTEADY, "simulation.duration=0.025"], also].concat(),
+        &[&[UNSTEADY, "simulation.duration=0.05"], also].concat(),
     );
     let indices: Vec<u64> = (0..REALISATIONS).collect();
     let batch: Vec<Prepared> = prepare_batch(&s, &indices)

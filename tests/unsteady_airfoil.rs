@@ -16,14 +16,18 @@ use fowt::cpu::{RunOptions, run};
 use fowt::model::bem::{ElementSolution, RotorLoads, RotorState, rotor_loads};
 use fowt::model::coupled::{self, AIRFOIL, Workspace};
 use fowt::model::rk4;
-use fowt::model::unsteady_airfoil::{HgmState, SectionInputs};
+use fowt::model::unsteady_airfoil::{HgmAirfoil, HgmState, SectionInputs, UnsteadyCoefficients};
 use fowt::model::wind::Inflow;
 use fowt::output::Status;
 use fowt::scenario::Scenario;
+use fowt::scenario::tables::read_polar;
+use std::collections::BTreeMap;
 
-/// The OC3 r-test time step (`DT = 0.0125` s in 5MW_OC3Spar_DLL_WTurb_WavesIrr.fst): HGM's
-/// fastest time constant at the tip, T_p T_u ≈ 1.7 · 1.4 m / (2 · 80 m/s) ≈ 0.015 s, needs
-/// dt ≲ 0.04 s for RK4's stability (|λ dt| < 2.8); the default 0.05 s is beyond it.
+/// The OC3 r-test time step (`DT = 0.0125` s in 5MW_OC3Spar_DLL_WTurb_WavesIrr.fst), where
+/// classic RK4 (the checks below that step the model and the standalone HGM with it) is
+/// accurate on HGM's fastest time constant at the tip, T_p T_u ≈ 1.7 · 1.4 m / (2 · 80 m/s)
+/// ≈ 0.015 s; the runners' exponential step (src/model/rk4.rs `step_from_exponential`) is
+/// checked at the default 0.05 s below.
 const DT: &str = "simulation.dt=0.0125";
 
 /// The element's lift coefficient from its loads: N′ = q (c_l cos φ + c_d sin φ),
@@ -206,19 +210,200 @@ fn a_pitching_blade_traces_the_dynamic_stall_loop() {
     assert_dynamic_stall_loop(&cycle, |a| foil.polar().coefficients(a).cl);
 }
 
+/// A section pitching through α(t) = mean + amplitude sin 2π f t (rad) at relative speed
+/// `speed` (m/s), chord `chord` (m), with its pitch rate: α at the aerodynamic centre, α₃₄ =
+/// α + ω (c/2)/W (the r-test driver's inputs, tests/unsteady_reference.rs).
+fn pitching(
+    mean_deg: f64,
+    amplitude_deg: f64,
+    frequency: f64,
+    speed: f64,
+    chord: f64,
+) -> impl Fn(f64) -> SectionInputs {
+    move |t| {
+        let w = 2.0 * PI * frequency;
+        let alpha = (mean_deg + amplitude_deg * (w * t).sin()).to_radians();
+        let rate = amplitude_deg.to_radians() * w * (w * t).cos();
+        SectionInputs {
+            alpha_34: alpha + rate * chord / 2.0 / speed,
+            alpha_ac: alpha,
+            speed,
+            pitch_rate: rate,
+            chord,
+        }
+    }
+}
+
+/// HGM under `inputs(t)` from its steady state at t = 0 over `steps` steps of dt, by the
+/// coupled model's scheme (`exponential`: rk4::step_from_exponential with the rates at the
+/// step's start, as src/model/coupled.rs `step_from`) or by classic RK4; the states and
+/// (C_l, C_d) at every step's end, `None` from the first state that is not finite.
+fn hgm_history(
+    foil: &HgmAirfoil,
+    inputs: &dyn Fn(f64) -> SectionInputs,
+    dt: f64,
+    steps: usize,
+    exponential: bool,
+) -> Option<Vec<([f64; 4], (f64, f64))>> {
+    let f = |t: f64, x: &[f64; 4]| {
+        Ok::<_, ()>(
+            foil.derivative(&HgmState::from_array(x), &inputs(t))
+                .to_array(),
+        )
+    };
+    let mut x = foil.steady_state(&inputs(0.0)).to_array();
+    let mut out = Vec::with_capacity(steps);
+    for i in 0..steps {
+        let t = i as f64 * dt;
+        let rates = if exponential {
+            foil.rates(&inputs(t))
+        } else {
+            [0.0; 4]
+        };
+        x = rk4::step_from_exponential(&x, &f(t, &x).unwrap(), t, dt, &rates, f).unwrap();
+        if !x.iter().all(|v| v.is_finite() && v.abs() < 1e6) {
+            return None;
+        }
+        let c = foil.coefficients(&HgmState::from_array(&x), &inputs(t + dt));
+        out.push((x, (c.cl, c.cd)));
+    }
+    Some(out)
+}
+
+/// The NREL 5 MW airfoil `name` with its HGM data (scenarios/data/nrel5mw).
+fn nrel_foil(name: &str) -> HgmAirfoil {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/data/nrel5mw");
+    let polar = read_polar(&root.join(format!("airfoils/{name}.csv"))).expect("polar");
+    let text = std::fs::read_to_string(root.join("airfoils_unsteady.toml")).expect("toml");
+    let table: BTreeMap<String, UnsteadyCoefficients> = toml::from_str(&text).expect("parses");
+    HgmAirfoil::new(&polar, table[name]).expect("HGM data")
+}
+
+/// The largest difference over the last of `cycles` cycles of each state x₁..x₄, C_l and
+/// C_d between HGM at dt (exponential step) and the classic RK4 reference at dt/8.
+fn errors_at(
+    foil: &HgmAirfoil,
+    inputs: &dyn Fn(f64) -> SectionInputs,
+    dt: f64,
+    steps_per_cycle: usize,
+    cycles: usize,
+) -> Vec<Worst<usize>> {
+    let n = steps_per_cycle * cycles;
+    let coarse = hgm_history(foil, inputs, dt, n, true).expect("finite at dt");
+    let fine = hgm_history(foil, inputs, dt / 8.0, 8 * n, false).expect("finite at dt/8");
+    let names = ["x1", "x2", "x3", "x4", "C_l", "C_d"];
+    let mut worst: Vec<Worst<usize>> = names.iter().map(|n| Worst::new(*n)).collect();
+    let fine_at_coarse: Vec<_> = fine.iter().skip(7).step_by(8).collect();
+    for (i, (c, f)) in zip("steps", &coarse, &fine_at_coarse)
+        .enumerate()
+        .skip(n - steps_per_cycle)
+    {
+        let got = [c.0[0], c.0[1], c.0[2], c.0[3], c.1.0, c.1.1];
+        let want = [f.0[0], f.0[1], f.0[2], f.0[3], f.1.0, f.1.1];
+        for (w, (g, r)) in worst.iter_mut().zip(got.iter().zip(&want)) {
+            w.compare(*g, *r, 1.0, i);
+        }
+    }
+    worst
+}
+
 #[test]
-fn a_step_too_long_for_the_hgm_states_is_refused() {
-    // The default dt = 0.05 s: the tip's HGM states (T_p T_u ≈ 0.015 s) make RK4 diverge
-    // within 20 s (measured: the platform rolls past 60° at 18.3 s); the build refuses it by
-    // name with the largest stable step, and the OC3 deck's 0.0125 s passes.
-    let overrides = ["model.aero.unsteady_airfoil=true".to_string()];
-    let refused = fowt::scenario::load(Path::new("scenarios/oc3_hywind.toml"), &overrides)
-        .expect_err("dt = 0.05 s refused")
-        .to_string();
-    println!("{refused}");
+fn the_exponential_step_is_accurate_at_the_default_step() {
+    // The default dt = 0.05 s against classic RK4 at dt/8 = 0.00625 s (|λ dt| ≤ 0.42 there:
+    // RK4's error ~ (λ dt)⁵/120 of a step's change, < 1e-4 of it), over the third of three
+    // 1 Hz pitching cycles, 20 steps a cycle:
+    // - the r-test case (tests/unsteady_reference.rs: DU21_A17, 7.5° ± 2°, 40 m/s, chord
+    //   3.5 m, λ dt ≤ 0.67);
+    // - the NREL 5 MW tip (NACA64_A17, chord 1.419 m, W = 80 m/s: 1/(T_p T_u) = 66 1/s,
+    //   λ dt = 3.3) pitching 12° ± 8° through the polar's stall, where classic RK4 at 0.05 s
+    //   diverges (its factor 1 − z + z²/2 − z³/6 + z⁴/24 at z = 3.3 is 2.1 a step).
+    let tip = nrel_foil("NACA64_A17");
+    let tip_inputs = pitching(12.0, 8.0, 1.0, 80.0, 1.419);
+    assert!(tip.rates(&tip_inputs(0.0))[2] * 0.05 > 3.0);
     assert!(
-        refused.contains("simulation.dt") && refused.contains("unsteady_airfoil"),
-        "{refused}"
+        hgm_history(&tip, &tip_inputs, 0.05, 60, false).is_none(),
+        "classic RK4 at 0.05 s diverges on the tip's states"
     );
-    scenario(&[DT, "model.aero.unsteady_airfoil=true"]);
+    let cases: [(&str, HgmAirfoil, Box<dyn Fn(f64) -> SectionInputs>); 2] = [
+        (
+            "r-test DU21",
+            nrel_foil("DU21_A17"),
+            Box::new(pitching(7.5, 2.0, 1.0, 40.0, 3.5)),
+        ),
+        ("NREL 5 MW tip", tip, Box::new(tip_inputs)),
+    ];
+    // Bounds at 0.05 s, 2× the measured (DU21: C_l 2.3e-4, C_d 4.2e-6, x₃ 4.4e-4, x₄ 2.8e-4;
+    // tip: C_l 2.5e-2, C_d 6.4e-4, x₃ 2.9e-2, x₄ 1.8e-2; x₁, x₂ ≤ 1.1e-5 in both). The tip's
+    // 0.025 in C_l is 1.7 % of the static maximum 1.453, at 20 steps through a cycle of stall;
+    // the r-test case's 2.3e-4 is 1/4 of tests/unsteady_reference.rs's integration bound on
+    // the driver's 1/60 s step (1e-4 at 1/240 s). And the order: halving dt cuts the C_l error
+    // by 7.9 (DU21) and 4.9 (tip) — third order in the coupled states (the replaced third
+    // stage; x₁, x₂, lags of the inputs alone, by 16: fourth) — so more than 4 is asked,
+    // which a first-order scheme (2) or a lag integrated wrongly (no convergence) fails.
+    let bounds = [
+        [2e-5, 2e-5, 1e-3, 6e-4, 5e-4, 1e-5],
+        [2e-5, 2e-5, 6e-2, 4e-2, 5e-2, 1.3e-3],
+    ];
+    for ((name, foil, inputs), bound) in cases.iter().zip(bounds) {
+        let at = |dt: f64| errors_at(foil, inputs.as_ref(), dt, (1.0 / dt).round() as usize, 3);
+        let (coarse, half) = (at(0.05), at(0.025));
+        for ((c, h), b) in coarse.iter().zip(&half).zip(bound) {
+            println!(
+                "{name}: {c} (0.05 s); {h} (0.025 s); ratio {:.1}",
+                c.error() / h.error()
+            );
+            c.assert_within(b);
+        }
+        let ratio = coarse[4].error() / half[4].error();
+        assert!(ratio > 4.0, "{name}: C_l error ratio {ratio}");
+    }
+}
+
+#[test]
+fn the_coupled_model_runs_the_default_step_with_the_unsteady_airfoil() {
+    // The OC3 deck's turbine at 16 m/s in class B turbulence, 60 s, at the default dt = 0.05 s
+    // (refused before: classic RK4 on the tip's states diverged within 20 s) against the same
+    // at 0.0125 s (the OC3 deck's DT), next to the same two steps without the option: the
+    // HGM states' integration adds to the step's difference no more than the mechanics' own.
+    let case = |dt: &str, unsteady: &str| {
+        let s = common::region_3_turbulence(7, &["simulation.duration=60", dt, unsteady]);
+        let out = run(&s, &RunOptions::default());
+        assert!(matches!(out.status, Status::Ok), "{}", out.status);
+        out.record
+    };
+    let on = "model.aero.unsteady_airfoil=true";
+    let off = "model.aero.unsteady_airfoil=false";
+    let fine = "simulation.dt=0.0125";
+    let default = "simulation.dt=0.05";
+    let (a, b) = (case(default, on), case(fine, on));
+    let (c, d) = (case(default, off), case(fine, off));
+    for name in ["RotThrust", "RotTorq", "GenPwr", "BldPitch1", "PtfmPitch"] {
+        let diff = |x: &fowt::output::Record, y: &fowt::output::Record| {
+            let (x, y) = (
+                x.column(name).expect("channel"),
+                y.column(name).expect("channel"),
+            );
+            let scale = largest(
+                "range",
+                [y.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+                    - y.iter().copied().fold(f64::INFINITY, f64::min)],
+            );
+            let mut w = Worst::new(format!("{name}: dt 0.05 vs 0.0125 s, of the range"));
+            for (k, (p, q)) in zip(name, x, y).enumerate() {
+                w.compare(*p, *q, scale, k);
+            }
+            w
+        };
+        let (with, without) = (diff(&a, &b), diff(&c, &d));
+        println!("unsteady airfoil on: {with}\n                 off: {without}");
+        // Measured with/without 0.53–1.06 (RotThrust 1.30e-3 vs 2.35e-3 of the range, the
+        // rest ≤ 4.6e-3 either way): 1.5× leaves the margin; a lag integrated off by per
+        // cents of C_l at the tip (classic RK4 diverges) moves these by far more.
+        assert!(
+            with.error() <= 1.5 * without.error(),
+            "{name}: {} vs {}",
+            with.error(),
+            without.error()
+        );
+    }
 }

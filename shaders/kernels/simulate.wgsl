@@ -474,7 +474,7 @@ fn complete_request(r: u32, s: ptr<function, SimState>, req: Request, loads: Loa
         inflow_take_stage(r, stage, req.h, stage_weight(stage), loads.rotor);
     }
     if unsteady {
-        airfoil_take_stage(r, stage, req.h, stage_weight(stage));
+        airfoil_take_stage(r, stage, req.h, sim.dt);
     }
     if stage < 4u {
         (*s).phase = stage + 1u;

@@ -26,7 +26,6 @@ use crate::model::controller;
 use crate::model::coupled::{self, Inputs, State, System, Workspace};
 use crate::model::divergence;
 use crate::model::frame::{Pose, Vec3};
-use crate::model::rk4;
 use crate::model::structural::{self, Spin};
 use crate::model::structure::blade::{BLADE_MODES, BladeFrame, FlexibleBlades};
 use crate::model::wind::{FreeStream, Wind};
@@ -136,9 +135,7 @@ pub fn simulate(p: &Prepared, rotor_locked: bool) -> RunOutput {
         if i == steps {
             break;
         }
-        match rk4::step_from(&x, &k1, t, dt, |t, x| {
-            coupled::derivative(&sys, &inputs, t, x, &mut ws)
-        }) {
+        match coupled::step_from(&sys, &inputs, t, dt, &x, &k1, &mut ws) {
             Ok(next) => x = next,
             Err(e) => {
                 status = Status::Diverged {

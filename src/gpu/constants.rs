@@ -33,6 +33,7 @@ use crate::model::coupled::{
     AIRFOIL, BLADE, BLADE_RATE, ELEMENT_STATES, MECHANICAL_LEN, SYSTEM_DOFS,
 };
 use crate::model::dynamic_inflow::{MAX_DISC_INDUCTION, MAX_TAU1, MIN_DISC_SPEED, OYE_COUPLING};
+use crate::model::rk4::{PHI_SERIES, PHI_TERMS};
 use crate::model::skew::PITT_PETERS;
 use crate::model::structure::blade::{BLADE_COORDINATES, BLADE_MODES, MAX_BLADES};
 use crate::model::tower_influence::{FAR_CLEARANCE, MAX_SHADOW_DEFICIT, NEAR_CLEARANCE};
@@ -342,6 +343,9 @@ pub fn table() -> Vec<Constant> {
         TU_RANGE,
         MIN_SPEED,
         MAX_TU_OMEGA,
+        // Exponential step of the HGM states (src/model/rk4.rs).
+        PHI_SERIES,
+        PHI_TERMS,
         // Skewed wake (src/model/skew.rs).
         PITT_PETERS,
         // Tower influence (src/model/tower_influence.rs).

@@ -65,6 +65,7 @@ use crate::model::frame::{Motion, Pose, Vec3, Wrench};
 use crate::model::hydrostatics;
 use crate::model::morison::{self, AdditionalLoads, Morison};
 use crate::model::rigid_body::{self, Drivetrain, MassProperties, Topside};
+use crate::model::rk4;
 use crate::model::spar::Spar;
 use crate::model::structure::blade::{
     BLADE_COORDINATES, BLADE_MODES, BladeFrame, FlexibleBlades, MAX_BLADES,
@@ -598,6 +599,55 @@ pub fn derivative(
         airfoil_derivative(&sys.rotor, &ws.rotor, &ws.airfoil, &mut dx);
     }
     Ok(dx)
+}
+
+/// One step of the coupled model from (t, x) over dt, `k1` the derivative at (t, x) whose
+/// evaluation `ws` holds: classic RK4 ([`rk4::step_from`]) on every state but the unsteady
+/// airfoil's, which take the integrating factor of their decay rates at (t, x)
+/// ([`rk4::step_from_exponential`], [`airfoil_rates`]), so that the tip's fast HGM states
+/// (1/(T_p T_u) ≈ 67 1/s on the NREL 5 MW) set no limit on dt. With the option off, the
+/// classic step to the bit.
+pub fn step_from(
+    sys: &System,
+    inputs: &Inputs,
+    t: f64,
+    dt: f64,
+    x: &State,
+    k1: &State,
+    ws: &mut Workspace,
+) -> Result<State, Failure> {
+    let rates = airfoil_rates(sys, ws);
+    rk4::step_from_exponential(x, k1, t, dt, &rates, |t, x| {
+        derivative(sys, inputs, t, x, ws)
+    })
+}
+
+/// [`step_from`] with its first stage evaluated here.
+pub fn step(
+    sys: &System,
+    inputs: &Inputs,
+    t: f64,
+    dt: f64,
+    x: &State,
+    ws: &mut Workspace,
+) -> Result<State, Failure> {
+    let k1 = derivative(sys, inputs, t, x, ws)?;
+    step_from(sys, inputs, t, dt, x, &k1, ws)
+}
+
+/// The HGM states' decay rates ([`crate::model::unsteady_airfoil::HgmAirfoil::rates`]) at
+/// the elements' α and W of the evaluation `ws` holds, in the [`AIRFOIL`] block of a state
+/// that is zero elsewhere (and everywhere with the option off or without unsteady data).
+pub fn airfoil_rates(sys: &System, ws: &Workspace) -> State {
+    let mut rates = [0.0; STATE_LEN];
+    let n = sys.rotor.elements.len();
+    for k in 0..ws.airfoil.len() {
+        if let Some(foil) = &sys.rotor.unsteady_airfoils[sys.rotor.elements[k % n].polar] {
+            let inputs = section_inputs(&sys.rotor, &ws.rotor, k);
+            set_element_states(&mut rates, AIRFOIL, k, foil.rates(&inputs));
+        }
+    }
+    rates
 }
 
 /// The HGM section inputs of element `k` (blade-major) of `rotor` in `loads`.

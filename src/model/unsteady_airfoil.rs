@@ -266,13 +266,21 @@ impl HgmAirfoil {
         (f.clamp(0.0, 1.0), sep)
     }
 
-    /// The largest decay rate of the four states of a section of chord `chord` (m) in
-    /// relative speed `speed` (m/s), 1/s: max(b₁, b₂, 1/T_p, 1/T_f) / T_u (module doc), the
-    /// rate that bounds an explicit integrator's step.
-    pub fn fastest_rate(&self, chord: f64, speed: f64) -> f64 {
+    /// The decay rates of the four states at `inputs`, 1/s: b₁/T_u, b₂/T_u, 1/(T_p T_u),
+    /// 1/(T_f T_u) (module doc), each state's ẋ = −λ x + λ u with u its target. The coupled
+    /// model integrates the states with these as integrating factors
+    /// ([`crate::model::rk4::step_from_exponential`]), so that they impose no step limit
+    /// (the tip's 1/(T_p T_u) ≈ 67 1/s on the NREL 5 MW would hold classic RK4 to
+    /// dt ≤ 2.785/67 ≈ 0.04 s).
+    pub fn rates(&self, inputs: &SectionInputs) -> [f64; 4] {
         let c = &self.coefficients;
-        let tu = SectionInputs::rigid(0.0, speed, chord).tu();
-        c.b1.max(c.b2).max(1.0 / c.t_p).max(1.0 / c.t_f0) / tu
+        let tu = inputs.tu();
+        [
+            c.b1 / tu,
+            c.b2 / tu,
+            1.0 / (c.t_p * tu),
+            1.0 / (c.t_f0 * tu),
+        ]
     }
 
     /// The equilibrium for constant inputs (AeroDyn `HGM_Steady`).

@@ -216,8 +216,6 @@ pub fn build(
     let blades = structure::flexible_blades(&c, &f, &turbine_file, &rotor)?;
     let controller = data::controller(&c, &f.turbine.controller)?;
     let simulation_spec = simulation(&c, &f.simulation)?;
-    let reference_rotor_speed = controller.reference_speed / drivetrain.gearbox_ratio;
-    unsteady_airfoil_step(&c, &rotor, reference_rotor_speed, simulation_spec.dt)?;
     let scenario = Scenario {
         seed: f.seed,
         simulation: simulation_spec,
@@ -250,48 +248,6 @@ pub fn build(
         warnings,
     };
     Ok(scenario)
-}
-
-/// The wind speed of [`unsteady_airfoil_step`]'s relative speed, m/s: the NREL 5 MW's
-/// cut-out (NREL/TP-500-38060 Table 1-1).
-const UNSTEADY_CHECK_WIND: f64 = 25.0;
-
-/// The bound on |λ dt| of [`unsteady_airfoil_step`]: RK4 is stable on a real negative
-/// eigenvalue for |λ dt| < 2.785; 2.5 leaves 11 % for rotor speeds above the reference.
-const RK4_STABLE_STEP: f64 = 2.5;
-
-/// With `model.aero.unsteady_airfoil`, a time step `dt` (s) small enough for RK4 on the
-/// fastest HGM state: the largest [`HgmAirfoil::fastest_rate`] over the elements at the rotor
-/// speed `reference_rotor_speed` (rad/s, the controller's) in the cut-out wind, times dt,
-/// within [`RK4_STABLE_STEP`] (the tip's T_p T_u ≈ 0.015 s on the NREL 5 MW: dt ≤ 0.037 s;
-/// the OC3 deck's DT is 0.0125 s).
-fn unsteady_airfoil_step(
-    c: &Checker,
-    rotor: &Rotor,
-    reference_rotor_speed: f64,
-    dt: f64,
-) -> Result<(), ScenarioError> {
-    let rate = rotor
-        .elements
-        .iter()
-        .filter_map(|e| {
-            let foil = rotor.unsteady_airfoils.get(e.polar)?.as_ref()?;
-            let speed = (reference_rotor_speed * e.r).hypot(UNSTEADY_CHECK_WIND);
-            Some(foil.fastest_rate(e.chord, speed))
-        })
-        .fold(0.0, f64::max);
-    if rate * dt > RK4_STABLE_STEP {
-        return c.fail(
-            "simulation.dt",
-            format!(
-                "{dt} s is too long for model.aero.unsteady_airfoil: its fastest state decays \
-                 at {rate:.1} 1/s (the outboard elements at the reference rotor speed), which \
-                 RK4 integrates stably for dt <= {:.4} s",
-                RK4_STABLE_STEP / rate
-            ),
-        );
-    }
-    Ok(())
 }
 
 pub(super) fn simulation(c: &Checker, s: &SimulationFile) -> Result<SimulationSpec, ScenarioError> {

@@ -218,7 +218,7 @@ pub fn range_difference(
     worst
 }
 
-/// Prepared realisation `p`'s state after one RK4 step on the CPU under the prepared
+/// Prepared realisation `p`'s state after one step on the CPU (`coupled::step`, the runner's) under the prepared
 /// controller's commands (the controller first acts at the second step, as in
 /// src/cpu/mod.rs `simulate`), and the rotor's loads at the step's start.
 pub fn cpu_first_step(
@@ -237,10 +237,7 @@ pub fn cpu_first_step(
     let dt = p.scenario.simulation.dt;
     coupled::derivative(&sys, &inputs, 0.0, &p.state, &mut ws).expect("CPU derivative");
     let loads = ws.rotor.clone();
-    let x1 = fowt::model::rk4::step(&p.state, 0.0, dt, |t, x| {
-        coupled::derivative(&sys, &inputs, t, x, &mut ws)
-    })
-    .expect("CPU step");
+    let x1 = coupled::step(&sys, &inputs, 0.0, dt, &p.state, &mut ws).expect("CPU step");
     (x1, loads)
 }
 
