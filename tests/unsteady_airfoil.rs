@@ -234,6 +234,12 @@ fn pitching(
     }
 }
 
+/// The HGM states and (C_l, C_d) at one instant.
+type Sample = ([f64; 4], (f64, f64));
+
+/// A section's inputs over time.
+type Drive = Box<dyn Fn(f64) -> SectionInputs>;
+
 /// HGM under `inputs(t)` from its steady state at t = 0 over `steps` steps of dt, by the
 /// coupled model's scheme (`exponential`: rk4::step_from_exponential with the rates at the
 /// step's start, as src/model/coupled.rs `step_from`) or by classic RK4; the states and
@@ -244,7 +250,7 @@ fn hgm_history(
     dt: f64,
     steps: usize,
     exponential: bool,
-) -> Option<Vec<([f64; 4], (f64, f64))>> {
+) -> Option<Vec<Sample>> {
     let f = |t: f64, x: &[f64; 4]| {
         Ok::<_, ()>(
             foil.derivative(&HgmState::from_array(x), &inputs(t))
@@ -324,7 +330,7 @@ fn the_exponential_step_is_accurate_at_the_default_step() {
         hgm_history(&tip, &tip_inputs, 0.05, 60, false).is_none(),
         "classic RK4 at 0.05 s diverges on the tip's states"
     );
-    let cases: [(&str, HgmAirfoil, Box<dyn Fn(f64) -> SectionInputs>); 2] = [
+    let cases: [(&str, HgmAirfoil, Drive); 2] = [
         (
             "r-test DU21",
             nrel_foil("DU21_A17"),
