@@ -51,7 +51,9 @@
 //! the same way: the loads use them and their derivative is HGM's at the element's α and W.
 //! Both sit in the one fixed-size state so that the one RK4 ([`crate::model::rk4::step`],
 //! generic over the array) advances them in the same stages as the mechanics they are
-//! coupled to, and every caller keeps passing one `State`; with the options off they stay
+//! coupled to, and every caller keeps passing one `State` (the HGM states' stages
+//! exponential, [`step_from`], so that the tip's fast states set no limit on dt); with the
+//! options off they stay
 //! zero and their derivative zero, so the rigid default's only cost is the RK4's
 //! arithmetic on the zero slots (408 of 432 numbers; measured ≈ 2 % more CPU time on the
 //! 600 s design case, 2.01 s against 1.97 s, outputs bit-identical; the blades' 18 states
