@@ -35,7 +35,12 @@ fn a_steady_run_keeps_the_quasi_steady_loads() {
     // measured 6.4e-4 (thrust), 6.3e-4 (power), 1.5e-4 (surge) of the largest value; the
     // bounds are about 3× that, and a filter that started unsettled (W = 0) or lagged the
     // mean would move the thrust by tens of per cent.
-    let base = ["simulation.duration=60", "waves.kind=still"];
+    // The unsteady airfoil (on by default) off: the filter alone.
+    let base = [
+        "simulation.duration=60",
+        "waves.kind=still",
+        "model.aero.unsteady_airfoil=false",
+    ];
     let quasi = scenario(&base);
     let dynamic = scenario(&[&base[..], &["model.aero.dynamic_inflow=true"]].concat());
     for (name, bound) in [("RotThrust", 2e-3), ("GenPwr", 2e-3), ("PtfmSurge", 5e-4)] {
@@ -65,7 +70,11 @@ fn a_pitch_step_decays_with_oyes_time_constants() {
     // Wind Turbines", §10): the trimmed rotor at 11.4 m/s in uniform wind with the platform,
     // azimuth and rotor speed held (only the filter's states integrated, so each element's
     // W_qs and τ₁ are constant after the step), the pitch raised by 2° at t = 0.
-    let trimmed = Trimmed::new(&["model.aero.dynamic_inflow=true", "wind.shear_exponent=0"]);
+    let trimmed = Trimmed::new(&[
+        "model.aero.dynamic_inflow=true",
+        "wind.shear_exponent=0",
+        "model.aero.unsteady_airfoil=false",
+    ]);
     let (s, sys) = (&trimmed.scenario, &trimmed.system);
     let (x0, c) = (trimmed.start, trimmed.controller);
     let env = s.environment;

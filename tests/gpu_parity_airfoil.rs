@@ -130,7 +130,10 @@ fn unsteady_airfoil_trajectories_match_the_cpu() {
     let Some(ctx) = context() else { return };
     let seed = seed();
     println!("seed {seed} (FOWT_PARITY_SEED={seed} repeats this run)");
-    let (on, off) = (load_case(seed, &[UNSTEADY]), load_case(seed, &[]));
+    let (on, off) = (
+        load_case(seed, &[UNSTEADY]),
+        load_case(seed, &["model.aero.unsteady_airfoil=false"]),
+    );
     let runs = option_trajectories(&ctx, &on, &off, REALISATIONS, |sim| {
         one_step_states(sim, seed, &[]);
         one_step_states(sim, seed, &["model.aero.dynamic_inflow=true"]);

@@ -399,13 +399,14 @@ fn degenerate_buhl_states(rotor: &Rotor, air_density: f64) -> Vec<State> {
     states
 }
 
-/// The OC3 scenario with `overrides` on the axisymmetric quasi-steady BEM: the skewed wake and
-/// the tower's potential flow (on by default, the OC3 deck's) off unless `overrides` switch
+/// The OC3 scenario with `overrides` on the axisymmetric quasi-steady BEM: the skewed wake,
+/// the tower's potential flow and the unsteady airfoil (on by default, the OC3 deck's) off unless `overrides` switch
 /// them on, so that each test exercises its option alone on its own bound.
 fn load(overrides: &[String]) -> fowt::scenario::Scenario {
     let plain = [
         "model.aero.skewed_wake=false",
         "model.aero.tower_potential=false",
+        "model.aero.unsteady_airfoil=false",
     ];
     let all: Vec<String> = plain
         .iter()

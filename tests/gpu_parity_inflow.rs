@@ -26,7 +26,12 @@ const REALISATIONS: u64 = 2;
 
 /// [`region_3_turbulence`] for 30 s, with `extra` overrides.
 fn load_case(seed: u64, extra: &[&str]) -> Scenario {
-    region_3_turbulence(seed, &[&["simulation.duration=30"], extra].concat())
+    // The unsteady airfoil (on by default) off: the filter alone.
+    let alone = [
+        "simulation.duration=30",
+        "model.aero.unsteady_airfoil=false",
+    ];
+    region_3_turbulence(seed, &[&alone[..], extra].concat())
 }
 
 /// Bound on the GPU's difference from the CPU, of the channel's range over the realisation:

@@ -105,7 +105,7 @@ fn attached_flow_keeps_the_static_polar() {
     // by little (measured 7.6e-4 of the largest thrust, 5.3e-4 of the largest power, with
     // the controller and platform answering); bound 2e-3, where the static polar not
     // returned or a lag of the mean would move them by per cents.
-    let quasi = scenario(&base);
+    let quasi = scenario(&[&base[..], &["model.aero.unsteady_airfoil=false"]].concat());
     for name in ["RotThrust", "GenPwr"] {
         let column = |s: &Scenario| {
             let out = run(s, &RunOptions::default());

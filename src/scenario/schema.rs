@@ -300,8 +300,9 @@ pub struct AeroFile {
     /// coefficients read from `airfoils_unsteady.toml` beside the turbine file, one table
     /// per polar (a polar without one keeps its static coefficients). The OC3 deck has
     /// `AFAeroMod = 2` with `UAMod = 3` (Minnema/Pierce, discrete-time; same r-test file:
-    /// "2 AFAeroMod", "3 UAMod"); off by default for now, so that the verified numbers stay.
-    #[serde(default)]
+    /// "2 AFAeroMod", "3 UAMod"); on by default as the deck has it (its states' exponential
+    /// step, [`crate::model::rk4::step_from_exponential`], runs at the default dt).
+    #[serde(default = "AeroFile::on")]
     pub unsteady_airfoil: bool,
     /// Potential flow around the tower in the blade elements' inflow (AeroDyn 15
     /// `TwrPotent = 1`; [`crate::model::tower_influence`]). The OC3 deck has `TwrPotent = 1`
@@ -341,7 +342,7 @@ impl Default for AeroFile {
             drag_in_tangential_induction: false,
             skewed_wake: Self::on(),
             dynamic_inflow: false,
-            unsteady_airfoil: false,
+            unsteady_airfoil: Self::on(),
             tower_potential: Self::on(),
             tower_shadow: false,
             tower_drag_coefficient: Self::default_tower_drag_coefficient(),
