@@ -17,7 +17,15 @@ use std::process::Command;
 const RPM: f64 = 30.0 / PI;
 
 fn default(sets: &[&str]) -> Scenario {
-    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    // The unsteady airfoil (on by default) off: `trim::initial_conditions` starts its states
+    // settled (`coupled::settle_aero`), which the identities below with the operating point's
+    // state (zero aerodynamic states) and `System::initial_state` do not include; the settled
+    // start is tests/unsteady_airfoil.rs's.
+    let sets: Vec<String> = ["model.aero.unsteady_airfoil=false"]
+        .iter()
+        .chain(sets)
+        .map(|s| s.to_string())
+        .collect();
     scenario::load(Path::new("scenarios/oc3_hywind.toml"), &sets).unwrap()
 }
 
