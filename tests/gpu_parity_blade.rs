@@ -16,7 +16,7 @@ mod common;
 
 use common::check::{Worst, largest, zip};
 use common::{
-    DECOMPOSITIONS, RuntimeDir, compare_group, context, cpu_first_step, del_parity,
+    DECOMPOSITIONS, RuntimeDir, compare_group, context, cpu_first_step, del_parity, flexible_case,
     range_difference, run_kept, seed,
 };
 use fowt::backend::{self, Backend, Choice};
@@ -26,8 +26,7 @@ use fowt::ensemble::{Prepared, prepare_batch};
 use fowt::gpu::simulation::Simulator;
 use fowt::model::coupled::{self, BLADE, BLADE_RATE};
 use fowt::model::structure::blade::BLADE_COORDINATES;
-use fowt::scenario::{self, Scenario};
-use std::path::Path;
+use fowt::scenario::Scenario;
 
 /// Realisations per run: lavapipe's time (two decompositions and the one-step runs) stays
 /// under a minute.
@@ -45,27 +44,10 @@ const PARITY: f64 = 1e-3;
 /// 0.078 of the range (RootMxb1) and 0.28 (RootMyb1), 78 and 280 × the bound.
 const EFFECT_MARGIN: f64 = 10.0;
 
+/// [`common::flexible_case`] with the blades' DOFs on or off.
 fn load_case(seed: u64, duration: f64, blades: bool) -> Scenario {
-    let mut sets = vec![
-        "initial.mode=trim".to_string(),
-        format!("simulation.duration={duration}"),
-        format!("seed={seed}"),
-        "wind.speed=8".into(),
-        "wind.ti=0.14".into(),
-        "waves.hs=4".into(),
-        "waves.tp=10".into(),
-        "waves.components=50".into(),
-        "model.dofs.tower_fa1=true".into(),
-        "model.dofs.tower_fa2=true".into(),
-        "model.dofs.tower_ss1=true".into(),
-        "model.dofs.tower_ss2=true".into(),
-    ];
-    if blades {
-        for dof in ["flap1", "flap2", "edge1"] {
-            sets.push(format!("model.dofs.{dof}=true"));
-        }
-    }
-    scenario::load(Path::new("scenarios/oc3_hywind.toml"), &sets).expect("load case")
+    let dofs = ["flap1", "flap2", "edge1"].map(|d| format!("model.dofs.{d}={blades}"));
+    flexible_case(seed, duration, &dofs)
 }
 
 /// Every blade state after one step of dt from the trimmed, settled start, GPU against the

@@ -18,36 +18,21 @@
 mod common;
 
 use common::check::{Worst, largest, smallest, zip};
-use common::{DECOMPOSITIONS, RuntimeDir, context, del_parity, seed};
+use common::{DECOMPOSITIONS, RuntimeDir, context, del_parity, flexible_case, seed};
 use fowt::channels::{PLATFORM_DOFS, TOWER_CHANNELS};
 use fowt::cpu::CpuRunner;
 use fowt::ensemble::{self, Realisation};
 use fowt::gpu::simulation::Simulator;
 use fowt::output::{Record, Status};
-use fowt::scenario::{self, Scenario};
-use std::path::Path;
+use fowt::scenario::Scenario;
 
 /// Realisations per run: each has its own wind and sea, 16 spread the f32 error over enough
 /// histories while keeping lavapipe's share of CI under a minute.
 const REALISATIONS: u64 = 16;
 
+/// [`common::flexible_case`] over 30 s with the drivetrain's torsion on too.
 fn load_case(seed: u64) -> Scenario {
-    let sets = [
-        "initial.mode=trim".to_string(),
-        "simulation.duration=30".into(),
-        format!("seed={seed}"),
-        "wind.speed=8".into(),
-        "wind.ti=0.14".into(),
-        "waves.hs=4".into(),
-        "waves.tp=10".into(),
-        "waves.components=50".into(),
-        "model.dofs.tower_fa1=true".into(),
-        "model.dofs.tower_fa2=true".into(),
-        "model.dofs.tower_ss1=true".into(),
-        "model.dofs.tower_ss2=true".into(),
-        "model.dofs.drivetrain=true".into(),
-    ];
-    scenario::load(Path::new("scenarios/oc3_hywind.toml"), &sets).expect("load case")
+    flexible_case(seed, 30.0, &["model.dofs.drivetrain=true".to_string()])
 }
 
 fn series<'a>(r: &'a Realisation, channel: &str) -> &'a [f64] {

@@ -241,6 +241,30 @@ pub fn cpu_first_step(
     (x1, loads)
 }
 
+/// The flexible structure's parity case (tests/gpu_parity_structure.rs, gpu_parity_blade.rs):
+/// the OC3 turbine trimmed at 8 m/s (below rated: no controller switch to take a step apart)
+/// in turbulence (TI 0.14) and a JONSWAP sea (Hs 4 m, Tp 10 s, 50 components), every tower
+/// mode on, lasting `duration`, with the scenario seed `seed` and the overrides `extra` after.
+pub fn flexible_case(seed: u64, duration: f64, extra: &[String]) -> fowt::scenario::Scenario {
+    let mut sets = vec![
+        "initial.mode=trim".to_string(),
+        format!("simulation.duration={duration}"),
+        format!("seed={seed}"),
+        "wind.speed=8".into(),
+        "wind.ti=0.14".into(),
+        "waves.hs=4".into(),
+        "waves.tp=10".into(),
+        "waves.components=50".into(),
+    ];
+    sets.extend(
+        ["tower_fa1", "tower_fa2", "tower_ss1", "tower_ss2"]
+            .map(|d| format!("model.dofs.{d}=true")),
+    );
+    sets.extend(extra.iter().cloned());
+    fowt::scenario::load(std::path::Path::new("scenarios/oc3_hywind.toml"), &sets)
+        .expect("flexible case")
+}
+
 /// Channels the aerodynamic states' parity tests compare (tests/gpu_parity_inflow.rs,
 /// tests/gpu_parity_airfoil.rs): the rotor's loads the states change, the blade pitch they
 /// drive, the platform's response.
