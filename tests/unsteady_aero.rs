@@ -160,7 +160,10 @@ fn skew_angle_includes_the_platform_motion() {
     let chi0 = skew::skew_angle(Vec3::x(), Vec3::new(11.4, 0.0, 0.0));
     assert_eq!(chi0, 0.0);
     for psi in [0.0, 1.0, 2.5, 4.0] {
-        assert_eq!(skew::skewed_induction(0.31, chi0, 0.8, 0.97, psi), 0.31);
+        assert_eq!(
+            skew::skewed_induction(0.31, chi0, 0.8, 0.97, f64::cos(psi)),
+            0.31
+        );
     }
 }
 
@@ -182,7 +185,7 @@ fn skewed_wake_raises_the_induction_on_the_downwind_side() {
     for k in 0..36 {
         let psi = f64::from(k) * 10f64.to_radians();
         let e_r = psi.cos() * up + psi.sin() * axis.cross(&up);
-        let got = skew::skewed_induction(a, chi0, span, loss, psi - psi_dw);
+        let got = skew::skewed_induction(a, chi0, span, loss, (psi - psi_dw).cos());
         worst.compare(got, a * (1.0 + amplitude * e_r.y), a, k);
         by_side.push((e_r.y, got));
     }
